@@ -226,10 +226,11 @@ def test_mismatched_faces_disable_texturing(ctx, faces):
 # --- a zero q (spec 3.8.6: the lookup divides by q) --------------------------------------
 
 def _finite_colours(ctx):
-    """The float colours pending in the framebuffer (softpipe-style cache) hold no NaN."""
-    cache = ctx.framebuffer.color_cache
-    assert cache is not None                  # the draw wrote fragments
-    assert np.isfinite(cache.values).all()
+    """The float colours pending in the framebuffer (softpipe-style shadow) hold no NaN."""
+    fb = ctx.framebuffer
+    fb.execute()                              # run the draw, keep the float shadow
+    assert fb.shadow_valid.any()              # the draw wrote fragments
+    assert np.isfinite(fb.color_float).all()
     ctx.image()                               # flush: rounding must not fail either
 
 

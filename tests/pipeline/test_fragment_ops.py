@@ -803,9 +803,11 @@ def test_twelve_blended_layers_match_softpipe(flush, expected):
     assert tuple(fb.color[0, 0]) == expected
 
 
-def test_other_writers_of_the_colour_buffer_invalidate_the_float_cache():
+def test_other_writers_of_the_colour_buffer_flush_the_float_cache():
+    """A direct writer of fb.color ends the float shadow first (a flush point)."""
     fb = Framebuffer(1, 1)
     clear_buffers(fb, color=(0.3,) * 4)
+    flush_color_cache(fb)
     fb.color[0, 0] = (10, 20, 30, 40)  # e.g. a direct write
     one(fb, (0, 0, 0, 0), ADD_ONE_ONE)
     assert tuple(fb.color[0, 0]) == (10, 20, 30, 40)
@@ -979,24 +981,36 @@ def test_masked_clear_keeps_masked_channels_exact():
 # Parallel lanes keep the per-pixel order
 # ---------------------------------------------------------------------------
 
-def test_parallel_lanes_match_serial_order():
+@pytest.mark.parametrize("tile", [2, 4, 64])
+def test_tiles_and_threads_keep_the_stream_order(tile):
+    """Heavy overlap on an 8x6 buffer: the result is the stream's order whatever
+    the tile size and the number of threads (each tile runs its fragments in order)."""
+    import numba
     rng = np.random.default_rng(7)
-    n = 4 * fo._PARALLEL_MIN
+    n = 20000
     xs = rng.integers(-1, 9, n)
-    ys = rng.integers(-1, 7, n)  # heavy overlap on an 8x6 buffer
+    ys = rng.integers(-1, 7, n)
     zs = rng.random(n)
     cs = rng.random((n, 4), dtype=np.float32)
     params = FragmentOpsParams(depth_func=CF.LEQUAL, blend=BLEND_OVER,
                                stencil=_stencil(zpass=StencilOp.INCR_WRAP, zfail=StencilOp.INVERT))
-    fb_par = Framebuffer(8, 6)
-    frag(fb_par, xs, ys, zs, cs, params)
+    results = []
+    for threads in (1, 2):
+        old = numba.get_num_threads()
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        try:
+            fb = Framebuffer(8, 6, tile=tile)
+            frag(fb, xs, ys, zs, cs, params)
+        finally:
+            numba.set_num_threads(old)
+        results.append(fb)
     fb_ser = Framebuffer(8, 6)
-    step = fo._PARALLEL_MIN // 2  # below the threshold: serial, in order
-    for i in range(0, n, step):
-        frag(fb_ser, xs[i:i + step], ys[i:i + step], zs[i:i + step], cs[i:i + step], params)
-    assert np.array_equal(fb_par.color, fb_ser.color)
-    assert np.array_equal(fb_par.depth, fb_ser.depth)
-    assert np.array_equal(fb_par.stencil, fb_ser.stencil)
+    for i in range(0, n, 997):
+        frag(fb_ser, xs[i:i + 997], ys[i:i + 997], zs[i:i + 997], cs[i:i + 997], params)
+    for fb in results:
+        assert np.array_equal(fb.color, fb_ser.color)
+        assert np.array_equal(fb.depth, fb_ser.depth)
+        assert np.array_equal(fb.stencil, fb_ser.stencil)
 
 
 def test_empty_stream_and_shape_errors():

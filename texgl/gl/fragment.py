@@ -157,12 +157,12 @@ def glClear(mask):
     mask = int(mask)
     if mask & ~_CLEAR_BITS:
         return C.invalid_value("glClear", mask)
-    from ..pipeline.fragment_ops import clear_buffers
+    from ..pipeline.fragment_ops import record_clear
     from ..state.draw import draw_bounds
     ctx = C.current()
     fr = ctx.state.fragment
     x0, y0, x1, y1 = draw_bounds(ctx)
-    clear_buffers(
+    record_clear(
         ctx.framebuffer,
         color=fr.clear_color if mask & K.GL_COLOR_BUFFER_BIT else None,
         depth=fr.clear_depth if mask & K.GL_DEPTH_BUFFER_BIT else None,

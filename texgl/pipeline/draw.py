@@ -1,9 +1,12 @@
-"""One draw, stage by stage in the spec's order (docs/ARCHITECTURE.md).
+"""The front end of one draw, stage by stage in the spec's order (docs/ARCHITECTURE.md).
 
 :func:`draw_batch` takes object-space positions and per-vertex attribute
 records (:class:`~texgl.pipeline.vertex.VertexRecord`) plus a
-:class:`DrawParams` built from the GL state at draw time, and writes the
-framebuffer.  Every stage works on whole arrays.
+:class:`DrawParams` built from the GL state at draw time: it transforms,
+lights, clips and sets up the primitives, and records them in the
+framebuffer's pending frame (texgl/pipeline/scene.py) with the draw's
+back-end state (:func:`backend_state`).  Rasterization, texturing and the
+per-fragment operations run later, tile by tile, at a flush point.
 """
 
 from __future__ import annotations
@@ -14,11 +17,14 @@ import numpy as np
 
 from . import clip as clipping
 from . import fog as fogging
-from . import fragment_ops, primitive, rasterize, texgen, texture_env, texture_sample
+from . import fragment_ops, primitive, rasterize, texgen, texture_sample
 from . import lighting as lighting_stage
-from .fragments import Fragments, VaryingLayout
+from .fragments import VaryingLayout
+from .kernels import layout as L
+from .kernels import setup as S
 from .linalg import safe_inverse
 from .modes import Face, PolygonMode, Primitive, ShadeModel, TextureTarget, Winding
+from .scene import BackendState
 from .vertex import VertexRecord, transform_points, viewport_transform
 
 
@@ -69,7 +75,7 @@ class DrawParams:
     n_units_total: int = 8
     lighting: object | None = None     # lighting.LightingParams; None: GL_LIGHTING off
     color_sum: bool = False            # add the secondary colour after texturing (spec 3.9)
-    visible: object | None = None      # fragment_ops.hidden_surface_filter for opaque draws
+    _backend: object = field(default=None, repr=False)   # BackendState, made on first use
 
 
 def draw_batch(fb, mode: Primitive, positions: np.ndarray, records: np.ndarray,
@@ -203,18 +209,14 @@ def _draw_triangles(fb, clip, attrs, asm, planes, params, back=None):
     if back is not None:
         win, attrs2, tris2 = _select_face_colors(win, attrs2, tris2, front, base)
     flat = _flat_columns(attrs2.shape[1], params)
-    groups = _deriv_groups(params)
     front_mode, back_mode = params.polygon_mode
     if front_mode == back_mode:
         groups_by_mode = [(keep, front_mode)]
     else:
         groups_by_mode = [(keep & front, front_mode), (keep & ~front, back_mode)]
-    parts = []
     for sel, mode in groups_by_mode:
         if sel.any():
-            parts.append(_rasterize_polygons(win, attrs2, tris2[sel], flags2[sel], mode, flat, groups, params))
-    if parts:
-        _shade(fb, Fragments.concatenate(parts), params)
+            _setup_polygons(fb, win, attrs2, tris2[sel], flags2[sel], mode, flat, params)
 
 
 def _select_face_colors(win, attrs, tris, front, base):
@@ -231,7 +233,7 @@ def _select_face_colors(win, attrs, tris, front, base):
     return win2, np.ascontiguousarray(attrs2[:, :base]), tris2
 
 
-def _rasterize_polygons(win, attrs, tris, flags, mode, flat, groups, params):
+def _setup_polygons(fb, win, attrs, tris, flags, mode, flat, params):
     """Polygon mode (spec 3.5.4): fill, outline the flagged edges, or the vertices.
 
     Unfilled triangles emit their edges in the order of Mesa's unfilled stage
@@ -239,16 +241,48 @@ def _rasterize_polygons(win, attrs, tris, flags, mode, flat, groups, params):
     their points v0, v1, v2; overlapping edges are then drawn in Mesa's order.
     """
     if mode == PolygonMode.FILL:
-        return rasterize.rasterize_triangles(win, attrs, tris, flat, groups, params.bounds,
-                                             fb_height=params.fb_height, visible=params.visible)
-    if mode == PolygonMode.LINE:
+        _record(fb, params, S.setup_triangles, len(tris), attrs.shape[1],
+                np.ascontiguousarray(win[tris][:, :, :2]), np.ascontiguousarray(tris, np.int32),
+                win, attrs, flat, L.TRIANGLE)
+    elif mode == PolygonMode.LINE:
         edges = np.stack([tris[:, [2, 0]], tris[:, [0, 1]], tris[:, [1, 2]]], axis=1)   # (m, 3, 2)
         drawn = flags[:, [2, 0, 1]]
-        return rasterize.rasterize_lines(win, attrs, edges[drawn].astype(np.int32), flat, groups,
-                                         params.line_width, params.bounds, fb_height=params.fb_height)
-    pts = tris[flags].astype(np.int32)
-    return rasterize.rasterize_points(win, attrs, pts, groups, params.point_size, params.bounds,
-                                      fb_height=params.fb_height)
+        _setup_lines(fb, win, attrs, edges[drawn].astype(np.int32), flat, params)
+    else:
+        _setup_points(fb, win, attrs, tris[flags].astype(np.int32), params)
+
+
+def _record(fb, params, kernel, count, k, *args):
+    """Run a set-up kernel (kernels/setup.py) into the pending frame."""
+    if count == 0:
+        return
+    scene = fb.scene
+    args = tuple(np.ascontiguousarray(a) if isinstance(a, np.ndarray) else a for a in args)
+    scene.reserve(count, count * 3 * (k + 2))
+    row = scene.state_row(backend_state(params, fb))
+    *lead, kind = args
+    n, words = kernel(*lead, params.fb_height, fb.width, kind, row, scene.n, scene.n_planes,
+                      scene.kind, scene.state, scene.geom, scene.info, scene.box, scene.planes)
+    scene.commit(n, words)
+
+
+def _setup_lines(fb, win, attrs, lines, flat, params):
+    win = np.ascontiguousarray(win, np.float64)
+    attrs = np.ascontiguousarray(attrs, np.float32)
+    lines = np.ascontiguousarray(lines, np.int32).reshape(-1, 2)
+    if float(params.line_width) > 1.0:
+        P, pv = rasterize._wide_line_quads(win, lines, params.line_width)
+        _record(fb, params, S.setup_triangles, len(P), attrs.shape[1], np.ascontiguousarray(P),
+                pv, win, attrs, flat, L.TRIANGLE)
+    else:
+        _record(fb, params, S.setup_lines, len(lines), attrs.shape[1], lines, win, attrs, flat,
+                L.LINE)
+
+
+def _setup_points(fb, win, attrs, points, params):
+    _record(fb, params, S.setup_points, len(points), np.asarray(attrs).shape[1],
+            np.ascontiguousarray(points, np.int32), np.ascontiguousarray(win, np.float64),
+            np.ascontiguousarray(attrs, np.float32), float(params.point_size), L.POINT)
 
 
 def _draw_lines(fb, clip, attrs, lines, planes, params):
@@ -257,9 +291,7 @@ def _draw_lines(fb, clip, attrs, lines, planes, params):
     if len(lines2) == 0:
         return
     win = viewport_transform(clip2, params.viewport, params.depth_range)
-    frags = rasterize.rasterize_lines(win, attrs2, lines2, _flat_columns(attrs2.shape[1], params),
-                                      _deriv_groups(params), params.line_width, params.bounds, fb_height=params.fb_height)
-    _shade(fb, frags, params)
+    _setup_lines(fb, win, attrs2, lines2, _flat_columns(attrs2.shape[1], params), params)
 
 
 def _draw_points(fb, clip, attrs, points, planes, params):
@@ -267,48 +299,74 @@ def _draw_points(fb, clip, attrs, points, planes, params):
     if len(kept) == 0:
         return
     win = viewport_transform(clip, params.viewport, params.depth_range)
-    frags = rasterize.rasterize_points(win, attrs, kept.astype(np.int32), _deriv_groups(params),
-                                       params.point_size, params.bounds, fb_height=params.fb_height)
-    _shade(fb, frags, params)
+    _setup_points(fb, win, attrs, kept.astype(np.int32), params)
 
 
-def _lod_units(params) -> list:
-    """Indices (into params.units) of the units whose sampler needs a level of detail."""
-    return [i for i, u in enumerate(params.units)
-            if texture_sample.needs_derivatives(u.images, u.sampler)]
+# --- back-end state ------------------------------------------------------------------
 
+def backend_state(params: DrawParams, fb) -> BackendState:
+    """The draw's row of back-end state (kernels/layout.py S_* / F_*), made once per params.
 
-def _deriv_groups(params) -> np.ndarray:
-    """Texture-coordinate groups the rasterizer must differentiate (spec 3.8.8)."""
-    return np.array([VaryingLayout.texcoord(i).start for i in _lod_units(params)], np.int32)
-
-
-# --- fragments -------------------------------------------------------------------
-
-def _shade(fb, frags: Fragments, params: DrawParams) -> None:
-    """Texturing (3.8), colour sum (3.9), fog (3.10), then per-fragment ops (4.1)."""
-    if len(frags) == 0:
-        return
-    color = frags.attrs[:, VaryingLayout.COLOR]
-    if params.units:
-        units = [None] * params.n_units_total
-        group = {i: g for g, i in enumerate(_lod_units(params))}
-        for i, u in enumerate(params.units):
-            coords = frags.attrs[:, VaryingLayout.texcoord(i)]
-            derivs = frags.derivs[:, group[i], :] if i in group else None
-            texel = texture_sample.sample_texture(u.images, u.sampler, coords, derivs, u.lod_bias)
-            units[u.unit] = (u.combine, u.env_color, texel)
-        last = max(u.unit for u in params.units)
-        color = texture_env.texture_environment(color, units[: last + 1])
-    if params.color_sum:
-        # Colour sum (spec 3.9): primary + secondary RGB, clamped; alpha unchanged.
-        color = np.array(color, np.float32)
-        color[:, :3] = np.minimum(color[:, :3] + frags.attrs[:, VaryingLayout.SECONDARY][:, :3], 1.0)
+    Texturing: every enabled unit's sampler, filter choice and combiner
+    (legacy modes already lowered to COMBINE, spec 3.8.13); colour sum
+    (3.9); fog (3.10); the per-fragment operations (4.1); the draw bounds
+    (framebuffer ∩ scissor) and the varyings' layout.
+    """
+    if params._backend is not None:
+        return params._backend
+    ints = np.zeros(L.N_STATE_I, np.int64)
+    floats = np.zeros(L.N_STATE_F, np.float32)
+    k = VaryingLayout.width(len(params.units))
+    ints[L.S_K] = k
+    flat = _flat_columns(k, params)
+    ints[L.S_FLAT] = int(sum(1 << c for c in np.flatnonzero(flat)))
+    ints[L.S_X0:L.S_Y1 + 1] = params.bounds
+    fragment_ops.pack_fragment_ops(params.fragment_ops, ints, floats, fb.has_depth,
+                                   fb.has_stencil)
+    ints[L.S_COLOR_SUM] = 1 if params.color_sum else 0
     if params.fog is not None:
         f = params.fog
-        color = fogging.apply_fog(color, np.ascontiguousarray(frags.attrs[:, VaryingLayout.FOG]),
-                                  f.mode, f.density, f.start, f.end, f.color)
-    fragment_ops.apply_fragment_ops(fb, frags.x, frags.y, frags.z, color, params.fragment_ops)
+        ints[L.S_FOG_ON] = 1
+        ints[L.S_FOG_MODE] = int(f.mode)
+        floats[L.F_FOG:L.F_FOG + 4] = fogging.fog_params(f.mode, f.density, f.start, f.end)
+        floats[L.F_FOG_COLOR:L.F_FOG_COLOR + 3] = np.asarray(f.color, np.float32)[:3]
+    blobs = [None] * L.MAX_UNITS
+    for i, u in enumerate(params.units):
+        ub = L.S_UNIT0 + u.unit * L.U_STRIDE
+        fb_ = L.F_UNIT0 + u.unit * L.FU_STRIDE
+        ip = texture_sample.sampler_ints(u.images, u.sampler)
+        ints[ub + L.U_ON] = 1
+        ints[ub + L.U_TARGET] = ip[texture_sample.K.IP_TARGET]
+        ints[ub + L.U_MIN] = ip[texture_sample.K.IP_MIN_FILTER]
+        ints[ub + L.U_MAG] = ip[texture_sample.K.IP_MAG_FILTER]
+        ints[ub + L.U_WRAP_S] = ip[texture_sample.K.IP_WRAP_S]
+        ints[ub + L.U_WRAP_T] = ip[texture_sample.K.IP_WRAP_T]
+        ints[ub + L.U_WRAP_R] = ip[texture_sample.K.IP_WRAP_R]
+        ints[ub + L.U_ANISO] = ip[texture_sample.K.IP_ANISO]
+        ints[ub + L.U_SINGLE] = ip[texture_sample.K.IP_SINGLE]
+        ints[ub + L.U_COLUMN] = VaryingLayout.texcoord(i).start
+        c = u.combine
+        ints[ub + L.U_RGB_FUNC] = int(c.rgb_func)
+        ints[ub + L.U_ALPHA_FUNC] = int(c.alpha_func)
+        ints[ub + L.U_RGB_OP:ub + L.U_RGB_OP + 3] = [int(o) for o in c.rgb_operands]
+        ints[ub + L.U_ALPHA_OP:ub + L.U_ALPHA_OP + 3] = [int(o) for o in c.alpha_operands]
+        ints[ub + L.U_RGB_SRC:ub + L.U_RGB_SRC + 3] = [int(x) for x in c.rgb_sources]
+        ints[ub + L.U_ALPHA_SRC:ub + L.U_ALPHA_SRC + 3] = [int(x) for x in c.alpha_sources]
+        fp = texture_sample.sampler_floats(u.sampler, u.lod_bias)
+        floats[fb_ + L.FU_BORDER:fb_ + L.FU_BORDER + 4] = fp[texture_sample.K.FP_BORDER:
+                                                             texture_sample.K.FP_BORDER + 4]
+        floats[fb_ + L.FU_MIN_LOD] = fp[texture_sample.K.FP_MIN_LOD]
+        floats[fb_ + L.FU_MAX_LOD] = fp[texture_sample.K.FP_MAX_LOD]
+        floats[fb_ + L.FU_BIAS] = fp[texture_sample.K.FP_BIAS]
+        floats[fb_ + L.FU_SWITCH] = fp[texture_sample.K.FP_SWITCH]
+        floats[fb_ + L.FU_MAX_ANISO] = fp[texture_sample.K.FP_MAX_ANISO]
+        floats[fb_ + L.FU_ENV:fb_ + L.FU_ENV + 4] = np.asarray(u.env_color, np.float32)
+        floats[fb_ + L.FU_RGB_SCALE] = c.rgb_scale
+        floats[fb_ + L.FU_ALPHA_SCALE] = c.alpha_scale
+        blobs[u.unit] = u.images.blob
+    ints[L.S_NUNITS] = max((u.unit for u in params.units), default=-1) + 1
+    params._backend = BackendState(ints, floats, tuple(blobs))
+    return params._backend
 
 
 # --- the current raster position and pixel rectangles (spec 2.13, 3.6.4, 3.7) ---------
@@ -337,18 +395,14 @@ def draw_pixel_fragments(fb, x, y, z, colors, raster_attrs, params: DrawParams) 
     """Fragments of glDrawPixels / glBitmap: window pixels ``x``, ``y`` (int32 (n,)) at depth
     ``z`` with the raster position's varyings; ``colors`` (float32 (n, 4)) replaces the
     colour when given (spec 3.6.4: the image supplies it).  Texturing, fog and the
-    per-fragment operations then run as for any primitive (spec 3.6.5, 3.7)."""
-    x0, y0, x1, y1 = params.bounds
-    inside = (x >= x0) & (x < x1) & (y >= y0) & (y < y1)
-    x, y = np.ascontiguousarray(x[inside], np.int32), np.ascontiguousarray(y[inside], np.int32)
+    per-fragment operations then run as for any primitive (spec 3.6.5, 3.7); a pixel
+    rectangle has no texture-coordinate derivatives (lambda is -inf: magnification)."""
+    x = np.asarray(x, np.int32)
     n = x.shape[0]
     if n == 0:
         return
-    attrs = np.repeat(np.asarray(raster_attrs, np.float32).reshape(1, -1), n, axis=0)
-    if colors is not None:
-        attrs[:, VaryingLayout.COLOR] = np.asarray(colors, np.float32)[inside]
-    zz = np.broadcast_to(np.asarray(z, np.float64), inside.shape)[inside].copy()
-    # A pixel rectangle has no texture-coordinate derivatives: lambda is -inf,
-    # i.e. magnification (spec 3.8.8 with constant coordinates).
-    derivs = np.zeros((n, len(_lod_units(params)), 6), np.float32)
-    _shade(fb, Fragments(x, y, zz, attrs, derivs), params)
+    raster_attrs = np.asarray(raster_attrs, np.float32)
+    if colors is None:
+        colors = np.broadcast_to(raster_attrs[VaryingLayout.COLOR], (n, 4))
+    fb.scene.add_fragments(backend_state(params, fb), x, y, np.broadcast_to(z, (n,)), colors,
+                           raster_attrs)

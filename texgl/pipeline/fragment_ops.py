@@ -22,10 +22,10 @@ OSMesa (see tests/pipeline/test_fragment_ops.py for the data):
   while drawing and quantises them only when a tile is flushed (glFlush,
   glFinish, glReadPixels; sp_tile_cache.c).  So a blend reads back the
   unquantised result of earlier fragments and the exact clear colour.  We
-  mirror that with a :class:`ColorCache` kept in ``fb.color_cache``
-  (created on demand); :func:`flush_color_cache` drops it, which is what a
-  softpipe flush does.  Where ``fb.color`` was changed by someone else the
-  cache no longer matches it and the uint8 value is used instead.
+  mirror that with the framebuffer's float shadow ``fb.color_float``,
+  valid tile by tile (``fb.shadow_valid``) from the first write after a GL
+  flush point until the next one; :func:`flush_color_cache` ends it, which
+  is what a softpipe flush does.
   Deliberate deviation: softpipe also flushes a tile when it is evicted
   from its 50-entry cache; we do not model evictions (at most 1/2 unit of
   the last place per blend).
@@ -41,12 +41,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import IntEnum
-from functools import lru_cache
 
 import numpy as np
 
 from texgl.pipeline.framebuffer import DEPTH_MAX, Framebuffer
 from texgl.pipeline.kernels import fragment as _k
+from texgl.pipeline.kernels import layout as L
 from texgl.pipeline.modes import BlendEquation, BlendFactor, CompareFunc
 
 __all__ = [
@@ -56,9 +56,10 @@ __all__ = [
     "FragmentOpsParams",
     "apply_fragment_ops",
     "clear_buffers",
+    "record_clear",
     "flush_color_cache",
-    "ColorCache",
     "fragment_depth_to_uint24",
+    "pack_fragment_ops",
 ]
 
 
@@ -163,117 +164,84 @@ def _clamp01(v: float) -> float:
     return 1.0 if v > 1.0 else v
 
 
-_PARALLEL_MIN = 16384
+def pack_fragment_ops(params: FragmentOpsParams, ints: np.ndarray, floats: np.ndarray,
+                      has_depth: bool = True, has_stencil: bool = True) -> None:
+    """Write the per-fragment state into a back-end state row (kernels/layout.py).
 
-
-def _pack(params: FragmentOpsParams):
-    """Lower ``params`` to the kernel's (int32, float32) parameter arrays."""
-    try:
-        return _pack_cached(params)
-    except TypeError:  # unhashable field (e.g. a list): pack uncached
-        return _pack_uncached(params)
-
-
-@lru_cache(maxsize=64)
-def _pack_cached(params: FragmentOpsParams):
-    return _pack_uncached(params)
-
-
-def _pack_uncached(params: FragmentOpsParams):
-    ip = np.zeros(_k.N_IP, np.int32)
-    fp = np.zeros(_k.N_FP, np.float32)
-    if params.scissor is not None:
-        sx, sy, sw, sh = (int(v) for v in params.scissor)
-        ip[_k.P_SCISSOR_ON] = 1
-        ip[_k.P_SCISSOR_X0] = sx
-        ip[_k.P_SCISSOR_Y0] = sy
-        ip[_k.P_SCISSOR_X1] = sx + max(sw, 0)
-        ip[_k.P_SCISSOR_Y1] = sy + max(sh, 0)
+    The scissor box is not packed: the caller folds it into the draw bounds
+    (S_X0..S_Y1).  Without a depth or stencil buffer that test is off: it
+    passes and writes nothing (spec 4.1.5-4.1.6).
+    """
     if params.alpha_test is not None:
         func, ref = params.alpha_test
-        ip[_k.P_ALPHA_ON] = 1
-        ip[_k.P_ALPHA_FUNC] = int(CompareFunc(func))
-        fp[_k.F_ALPHA_REF] = _clamp01(ref)  # spec 4.1.4 (softpipe: unclamped)
+        ints[L.S_ALPHA_ON] = 1
+        ints[L.S_ALPHA_FUNC] = int(CompareFunc(func))
+        floats[L.F_ALPHA_REF] = _clamp01(ref)  # spec 4.1.4 (softpipe: unclamped)
     st = params.stencil
-    if st is not None:
-        ip[_k.P_STENCIL_ON] = 1
-        ip[_k.P_STENCIL_FUNC] = int(CompareFunc(st.func))
-        ip[_k.P_STENCIL_REF] = min(max(int(st.ref), 0), 255)  # spec 4.1.5
-        ip[_k.P_STENCIL_VALUE_MASK] = int(st.value_mask) & 0xFF
-        ip[_k.P_STENCIL_FAIL] = int(StencilOp(st.fail))
-        ip[_k.P_STENCIL_ZFAIL] = int(StencilOp(st.zfail))
-        ip[_k.P_STENCIL_ZPASS] = int(StencilOp(st.zpass))
-        ip[_k.P_STENCIL_WRITE_MASK] = int(st.write_mask) & 0xFF
-    if params.depth_func is not None:
-        ip[_k.P_DEPTH_ON] = 1
-        ip[_k.P_DEPTH_FUNC] = int(CompareFunc(params.depth_func))
-    ip[_k.P_DEPTH_MASK] = 1 if params.depth_mask else 0
+    if st is not None and has_stencil:
+        ints[L.S_STENCIL_ON] = 1
+        ints[L.S_STENCIL_FUNC] = int(CompareFunc(st.func))
+        ints[L.S_STENCIL_REF] = min(max(int(st.ref), 0), 255)  # spec 4.1.5
+        ints[L.S_STENCIL_VMASK] = int(st.value_mask) & 0xFF
+        ints[L.S_STENCIL_FAIL] = int(StencilOp(st.fail))
+        ints[L.S_STENCIL_ZFAIL] = int(StencilOp(st.zfail))
+        ints[L.S_STENCIL_ZPASS] = int(StencilOp(st.zpass))
+        ints[L.S_STENCIL_WMASK] = int(st.write_mask) & 0xFF
+    if params.depth_func is not None and has_depth:
+        ints[L.S_DEPTH_ON] = 1
+        ints[L.S_DEPTH_FUNC] = int(CompareFunc(params.depth_func))
+    ints[L.S_DEPTH_MASK] = 1 if params.depth_mask else 0
     bl = params.blend
     if bl is not None:
-        ip[_k.P_BLEND_ON] = 1
-        ip[_k.P_SRC_RGB] = int(BlendFactor(bl.src_rgb))
-        ip[_k.P_DST_RGB] = int(BlendFactor(bl.dst_rgb))
-        ip[_k.P_SRC_ALPHA] = int(BlendFactor(bl.src_alpha))
-        ip[_k.P_DST_ALPHA] = int(BlendFactor(bl.dst_alpha))
-        ip[_k.P_EQ_RGB] = int(BlendEquation(bl.eq_rgb))
-        ip[_k.P_EQ_ALPHA] = int(BlendEquation(bl.eq_alpha))
+        ints[L.S_BLEND_ON] = 1
+        ints[L.S_SRC_RGB] = int(BlendFactor(bl.src_rgb))
+        ints[L.S_DST_RGB] = int(BlendFactor(bl.dst_rgb))
+        ints[L.S_SRC_ALPHA] = int(BlendFactor(bl.src_alpha))
+        ints[L.S_DST_ALPHA] = int(BlendFactor(bl.dst_alpha))
+        ints[L.S_EQ_RGB] = int(BlendEquation(bl.eq_rgb))
+        ints[L.S_EQ_ALPHA] = int(BlendEquation(bl.eq_alpha))
         # Fixed-point buffer: softpipe blends with the clamped blend colour.
-        fp[_k.F_BLEND_COLOR:_k.F_BLEND_COLOR + 4] = [_clamp01(c) for c in bl.color]
-    for i in range(4):
-        ip[_k.P_MASK_R + i] = 1 if params.color_mask[i] else 0
-    ip.setflags(write=False)
-    fp.setflags(write=False)
-    return ip, fp
+        floats[L.F_BLEND_COLOR:L.F_BLEND_COLOR + 4] = [_clamp01(c) for c in bl.color]
+    ints[L.S_COLOR_MASK] = sum(1 << i for i in range(4) if params.color_mask[i])
+    # Stencil and depth may run before texturing unless an alpha test can
+    # still discard the fragment (texturing changes neither, spec 4.1).
+    ints[L.S_EARLY] = 1 if EARLY_TESTS and params.alpha_test is None else 0
 
 
-@dataclass
-class ColorCache:
-    """softpipe's float colour tiles, mirrored over the whole framebuffer.
-
-    Attributes
-    ----------
-    values : ndarray of float32, shape (h, w, 4)
-        The unquantised colour of each pixel.
-    stamp : ndarray of uint32, shape (h, w)
-        The packed RGBA8 word stored with it; ``values`` is trusted only
-        where ``fb.color`` (viewed as uint32) still equals ``stamp``, so any
-        other writer of ``fb.color`` simply invalidates its pixels.
-    """
-
-    values: np.ndarray
-    stamp: np.ndarray
+#: Run stencil/depth before texturing where that cannot change the result
+#: (tests switch it off to check that it does not).
+EARLY_TESTS = True
 
 
-def _color32(fb: Framebuffer) -> np.ndarray:
-    """``fb.color`` viewed as (h, w) little-endian packed RGBA8 words."""
-    c = fb.color
-    if c.dtype != np.uint8 or c.ndim != 3 or c.shape[2] != 4 or not c.flags.c_contiguous:
-        raise ValueError("Framebuffer.color must be a C-contiguous uint8 (h, w, 4) array")
-    return c.view(np.uint32).reshape(c.shape[0], c.shape[1])
+def fragment_ops_state(fb: Framebuffer, params: FragmentOpsParams, k: int = 9):
+    """A :class:`~texgl.pipeline.scene.BackendState` with only per-fragment
+    operations (no texturing, colour sum or fog), ``k`` varying columns."""
+    from .scene import BackendState
 
-
-def _color_cache(fb: Framebuffer) -> ColorCache:
-    """The framebuffer's :class:`ColorCache` (``fb.color_cache``), made on demand."""
-    cache = getattr(fb, "color_cache", None)
-    if cache is None or cache.values.shape != fb.color.shape:
-        # ubyte_to_float, exactly: float32(u) * (1.0f / 255.0f).
-        values = fb.color.astype(np.float32) * np.float32(1.0 / 255.0)
-        cache = ColorCache(values, _color32(fb).copy())
-        fb.color_cache = cache
-    return cache
+    ints = np.zeros(L.N_STATE_I, np.int64)
+    floats = np.zeros(L.N_STATE_F, np.float32)
+    ints[L.S_K] = k
+    x0, y0, x1, y1 = 0, 0, fb.width, fb.height
+    if params.scissor is not None:
+        sx, sy, sw, sh = (int(v) for v in params.scissor)
+        x0, y0 = max(x0, sx), max(y0, sy)
+        x1, y1 = min(x1, sx + max(sw, 0)), min(y1, sy + max(sh, 0))
+    ints[L.S_X0:L.S_Y1 + 1] = (x0, y0, max(x0, x1), max(y0, y1))
+    pack_fragment_ops(params, ints, floats, fb.has_depth, fb.has_stencil)
+    return BackendState(ints, floats, ())
 
 
 def flush_color_cache(fb: Framebuffer) -> None:
     """Forget the float colour values, as a softpipe tile-cache flush does.
 
-    Call where softpipe flushes (glFlush, glFinish, glReadPixels, ...):
-    afterwards blending reads the stored unorm8 colours again.
+    Runs the pending draws first.  Afterwards blending reads the stored
+    unorm8 colours again (:meth:`Framebuffer.flush` does both).
 
     Parameters
     ----------
     fb : Framebuffer
     """
-    fb.color_cache = None
+    fb.flush()
 
 
 def fragment_depth_to_uint24(z) -> np.ndarray:
@@ -294,20 +262,22 @@ def fragment_depth_to_uint24(z) -> np.ndarray:
 
 
 def apply_fragment_ops(fb: Framebuffer, x, y, z, rgba, params: FragmentOpsParams) -> None:
-    """Run the per-fragment operations of spec 4.1 and write the survivors.
+    """Run the per-fragment operations of spec 4.1 on a fragment stream and write the survivors.
 
     Order (spec 4.1): pixel ownership (inside the framebuffer), scissor,
     alpha test, stencil test, depth test (with the stencil fail / zfail /
     zpass operations), blending, dithering (none, like softpipe), colour
     mask, write.  Fragments are processed strictly in the given order, so
-    a later fragment at the same pixel sees the earlier ones.
+    a later fragment at the same pixel sees the earlier ones.  The stream
+    goes through the renderer's tile kernel as explicit fragments and is
+    executed at once (the float colour shadow stays valid).
 
     Parameters
     ----------
     fb : Framebuffer
         Its ``color`` (uint8 h,w,4), ``depth`` (uint32 h,w, 24-bit values)
-        and ``stencil`` (uint8 h,w) arrays are updated in place, and its
-        float colour cache ``color_cache`` (see :func:`flush_color_cache`).
+        and ``stencil`` (uint8 h,w) arrays are updated, and its float
+        colour shadow (see :func:`flush_color_cache`).
     x, y : array_like of int32, shape (n,)
         Window pixel, y up.
     z : array_like of float64, shape (n,)
@@ -328,15 +298,9 @@ def apply_fragment_ops(fb: Framebuffer, x, y, z, rgba, params: FragmentOpsParams
         )
     if n == 0:
         return
-    ip, fp = _pack(params)
-    cache = _color_cache(fb)
-    # Two row-interleaved lanes (the machine has 2 cores); one for small
-    # streams, where starting threads costs more than it saves.
-    nlanes = 2 if n >= _PARALLEL_MIN else 1
-    _k.fragment_ops_kernel(
-        x, y, z, rgba, _color32(fb), cache.values, cache.stamp,
-        fb.depth, fb.stencil, ip, fp, nlanes,
-    )
+    fb.scene.add_fragments(fragment_ops_state(fb, params), x, y, z, rgba,
+                           np.zeros(9, np.float32))
+    fb.execute()
 
 
 def _clear_region(fb: Framebuffer, scissor):
@@ -369,7 +333,16 @@ def _clear_depth_value(d: float, via_quad: bool) -> int:
     return int(fragment_depth_to_uint24(zw))
 
 
-def clear_buffers(
+def clear_buffers(fb: Framebuffer, **kw) -> None:
+    """:func:`record_clear`, then run the pending frame (a clear that takes effect now).
+
+    Parameters are those of :func:`record_clear`.
+    """
+    record_clear(fb, **kw)
+    fb.execute()
+
+
+def record_clear(
     fb: Framebuffer,
     color=None,
     depth=None,
@@ -383,7 +356,8 @@ def clear_buffers(
 
     The colour mask, depth mask, stencil write mask and the scissor box
     apply; pixel ownership, alpha, stencil and depth tests, blending and
-    dithering do not.
+    dithering do not.  The clear is recorded in the framebuffer's pending
+    frame and runs tile by tile with it.
 
     Parameters
     ----------
@@ -404,68 +378,28 @@ def clear_buffers(
         The scissor box when GL_SCISSOR_TEST is on.
     """
     rows, cols, full = _clear_region(fb, scissor)
+    ints = np.zeros(L.N_CLEAR_I, np.int64)
+    ints[L.C_X0], ints[L.C_X1] = cols.start, cols.stop
+    ints[L.C_Y0], ints[L.C_Y1] = rows.start, rows.stop
+    v = np.zeros(4, np.float32)
     if color is not None and any(color_mask):
-        v = [_clamp01(c) for c in color]
+        v[:] = [_clamp01(c) for c in color]
         q = [int(_k.float_to_ubyte(np.float32(c))) for c in v]
-        cache = _color_cache(fb)
-        c32 = _color32(fb)[rows, cols]
-        stale = cache.stamp[rows, cols] != c32
-        if stale.any():
-            # Masked channels keep their value: take it from fb.color where
-            # the cache no longer matches.
-            vals = cache.values[rows, cols]
-            vals[stale] = fb.color[rows, cols][stale].astype(np.float32) * np.float32(1.0 / 255.0)
-        for ch in range(4):
-            if color_mask[ch]:
-                fb.color[rows, cols, ch] = q[ch]
-                # softpipe's tile holds the exact clear colour until flushed.
-                cache.values[rows, cols, ch] = np.float32(v[ch])
-        cache.stamp[rows, cols] = _color32(fb)[rows, cols]
+        ints[L.C_COLOR] = sum(1 << ch for ch in range(4) if color_mask[ch])
+        ints[L.C_COLOR_WORD] = q[0] | (q[1] << 8) | (q[2] << 16) | (q[3] << 24)
     stencil_mask = int(stencil_mask) & 0xFF
-    clear_stencil = stencil is not None
-    if depth is not None and depth_mask:
+    clear_stencil = stencil is not None and fb.has_stencil
+    if depth is not None and depth_mask and fb.has_depth:
         # Mesa (st_Clear) draws a quad for a scissored clear, and for depth
         # too when the stencil is cleared with a partial mask (they share one
         # Z24S8 buffer); the quad stores the fragment depth, not util_pack_z.
         via_quad = (not full) or (clear_stencil and stencil_mask != 0xFF)
-        fb.depth[rows, cols] = _clear_depth_value(depth, via_quad)
+        ints[L.C_DEPTH] = 1
+        ints[L.C_DEPTH_VALUE] = _clear_depth_value(depth, via_quad)
     if clear_stencil and stencil_mask:
-        sv = int(stencil) & 0xFF
-        if stencil_mask == 0xFF:
-            fb.stencil[rows, cols] = sv
-        else:
-            region = fb.stencil[rows, cols]
-            region &= np.uint8(~stencil_mask & 0xFF)
-            region |= np.uint8(sv & stencil_mask)
+        ints[L.C_STENCIL_MASK] = stencil_mask
+        ints[L.C_STENCIL_VALUE] = int(stencil) & 0xFF
+    if ints[L.C_COLOR] or ints[L.C_DEPTH] or ints[L.C_STENCIL_MASK]:
+        fb.scene.add_clear(ints, v)
 
 
-def hidden_surface_filter(fb: Framebuffer, params: FragmentOpsParams):
-    """A fragment filter for draws whose result only depends on the nearest fragment.
-
-    With the depth test LESS or LEQUAL, depth writes on and no alpha test,
-    stencil test or blending, every pixel ends with the colour and depth of
-    the last fragment to pass, which is the nearest one (spec 4.1.6): the
-    others are overwritten.  Shading only that fragment leaves the
-    framebuffer bit-for-bit the same and skips texturing the hidden ones.
-
-    Returns None when the draw does not qualify, else ``keep(x, y, z) -> bool mask``.
-    """
-    if (params.depth_func not in (CompareFunc.LESS, CompareFunc.LEQUAL) or not params.depth_mask
-            or params.alpha_test is not None or params.stencil is not None
-            or params.blend is not None):
-        return None
-    lequal = params.depth_func == CompareFunc.LEQUAL
-
-    def keep(x, y, z):
-        if x.shape[0] < 4096:
-            return None                  # not worth the scratch arrays
-        x0, x1 = int(x.min()), int(x.max()) + 1
-        y0, y1 = int(y.min()), int(y.max()) + 1
-        best_z = fb.depth[y0:y1, x0:x1].copy()
-        best_f = np.full((y1 - y0, x1 - x0), -1, np.int64)
-        mask = np.empty(x.shape[0], np.bool_)
-        _k.resolve_visible(x, y, z, x0, y0, lequal,
-                           best_z, best_f, mask)
-        return mask
-
-    return keep

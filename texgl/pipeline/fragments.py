@@ -1,9 +1,8 @@
-"""The fragment stream that flows from rasterization to the framebuffer.
+"""The varyings' column layout, and the fragment stream of the stage-level API.
 
-A structure of arrays: every stage after rasterization takes a
-:class:`Fragments` (or some of its arrays) and returns arrays of the same
-length, in primitive order, so per-fragment operations see fragments in the
-order the spec requires (spec 4.1).
+The renderer shades fragments tile by tile in small batches
+(kernels/tile.py); :class:`Fragments` is what the stage-level functions
+(rasterize.py) return for a whole stream, in primitive order.
 """
 
 from __future__ import annotations
@@ -72,17 +71,4 @@ class Fragments:
             np.empty(0, np.float64),
             np.empty((0, k), np.float32),
             np.empty((0, g, 6), np.float32),
-        )
-
-    @staticmethod
-    def concatenate(parts: list["Fragments"]) -> "Fragments":
-        """Join streams, keeping their order."""
-        if len(parts) == 1:
-            return parts[0]
-        return Fragments(
-            np.concatenate([p.x for p in parts]),
-            np.concatenate([p.y for p in parts]),
-            np.concatenate([p.z for p in parts]),
-            np.concatenate([p.attrs for p in parts]),
-            np.concatenate([p.derivs for p in parts]),
         )

@@ -39,14 +39,23 @@ Softpipe's y-down frame is relative to the framebuffer top, which fixes the
 quad alignment in y and the float32 rounding.  The functions take it as
 ``fb_height``; when omitted, the top of ``bounds`` stands in for it (exact
 unless a scissor box ends below the framebuffer top).
+
+The renderer does this tile by tile (kernels/setup.py records each
+primitive, kernels/tile.py covers and interpolates it per tile); the
+functions here run the same kernels over a whole stream, for tests and
+other stage-level use.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+import numpy as np
+
 from texgl.pipeline.fragments import Fragments
-from texgl.pipeline.kernels import raster as _k
+from texgl.pipeline.kernels import layout as L
+from texgl.pipeline.kernels import setup as S
+from texgl.pipeline.kernels.tile import stream_fragments
 
 
 def _prep(win, attrs, flat_cols, deriv_groups, bounds, fb_height):
@@ -65,82 +74,27 @@ def _prep(win, attrs, flat_cols, deriv_groups, bounds, fb_height):
     return win, attrs, flat, groups, (x0, y0, x1, y1), hs
 
 
-def _empty_bounds(b):
-    return b[2] <= b[0] or b[3] <= b[1]
-
-
-def _finish(counts, fill, pv, coef, win, attrs, flat, groups, hs, visible=None):
-    """Prefix-sum the counts, run the fill pass, then shade.
-
-    ``visible(x, y, z)`` may return a mask of the fragments worth shading
-    (see fragment_ops.hidden_surface_filter); the others are dropped before
-    their varyings are interpolated.
-    """
+def _run(kernel, count, win, attrs, flat, groups, b, hs, *lead):
+    """Set up ``count`` primitives with a kernels/setup.py kernel, then list their fragments."""
     k = attrs.shape[1]
-    g = groups.shape[0]
-    offsets = np.zeros(counts.shape[0] + 1, np.int64)
-    np.cumsum(counts, out=offsets[1:])
-    n = int(offsets[-1])
-    if n == 0:
-        return Fragments.empty(k, g)
-    xs = np.empty(n, np.int32)
-    ys = np.empty(n, np.int32)
-    prim = np.empty(n, np.int32)
-    fill(offsets, xs, ys, prim)
-    planes = _k.prim_planes(pv, coef, win, attrs)
-    if visible is not None:
-        z = np.empty(n, np.float64)
-        _k.depth_at(xs, ys, prim, planes, z)
-        keep = visible(xs, ys, z)
-        if keep is not None:
-            xs, ys, prim = xs[keep], ys[keep], prim[keep]
-            n = xs.shape[0]
-    z = np.empty(n, np.float64)
-    out = np.empty((n, k), np.float32)
-    derivs = np.zeros((n, g, 6), np.float32)
-    _k.shade(xs, ys, prim, pv, planes, attrs, flat, groups, hs, z, out, derivs)
+    if count == 0 or b[2] <= b[0] or b[3] <= b[1]:
+        return Fragments.empty(k, groups.shape[0])
+    kinds = np.empty(count, np.int8)
+    states = np.empty(count, np.int32)
+    geoms = np.empty((count, 12), np.float64)
+    infos = np.empty((count, L.N_INFO), np.int64)
+    boxes = np.empty((count, 4), np.int32)
+    planes = np.empty(count * 3 * (k + 2), np.float64)
+    kind = lead[-1]
+    n, _ = kernel(*lead[:-1], hs, 1 << 30, kind, 0, 0, 0, kinds, states, geoms, infos, boxes, planes)
+    flat_mask = np.int64(sum(1 << c for c in np.flatnonzero(flat)))
+    xs, ys, z, out, derivs = stream_fragments(kinds, geoms, infos, n, planes, k, flat_mask,
+                                              groups, b[0], b[1], b[2], b[3], hs)
     return Fragments(xs, ys, z, out, derivs)
 
 
-def _tri_coef(P):
-    """Barycentric planes l1, l2 (m, 2, 3) for triangles with corners P (m, 3, 2)."""
-    x0, y0 = P[:, 0, 0], P[:, 0, 1]
-    e1x, e1y = P[:, 1, 0] - x0, P[:, 1, 1] - y0
-    e2x, e2y = P[:, 2, 0] - x0, P[:, 2, 1] - y0
-    with np.errstate(all="ignore"):
-        inv = 1.0 / (e1x * e2y - e2x * e1y)
-        coef = np.empty((P.shape[0], 2, 3), np.float64)
-        coef[:, 0, 1] = e2y * inv
-        coef[:, 0, 2] = -e2x * inv
-        coef[:, 1, 1] = -e1y * inv
-        coef[:, 1, 2] = e1x * inv
-        coef[:, :, 0] = -(coef[:, :, 1] * x0[:, None] + coef[:, :, 2] * y0[:, None])
-    # A triangle softpipe still draws (float32 area != 0) may be degenerate
-    # here; give it vertex 0's values instead of NaNs.
-    coef[~np.isfinite(coef).all(axis=(1, 2))] = 0.0
-    return coef
-
-
-def _run_triangles(P, pv, win, attrs, flat, groups, b, hs, visible=None):
-    P = np.ascontiguousarray(P, dtype=np.float64)
-    pv = np.ascontiguousarray(pv, dtype=np.int32)
-    coef = _tri_coef(P)
-    counts = _k.tri_count(P, hs, b[0], b[1], b[2], b[3])
-
-    def fill(offsets, xs, ys, prim):
-        _k.tri_fill(P, hs, b[0], b[1], b[2], b[3], offsets, xs, ys, prim)
-
-    return _finish(counts, fill, pv, coef, win, attrs, flat, groups, hs, visible)
-
-
-def _nonfinite_rows(win, idx):
-    """Rows of ``idx`` (m, j) that reference a vertex with a NaN/inf coordinate."""
-    bad_v = ~np.isfinite(win).all(axis=1)
-    return bad_v[idx].any(axis=1)
-
-
 def rasterize_triangles(win, attrs, tris, flat_cols, deriv_groups, bounds,
-                        *, fb_height=None, visible=None) -> Fragments:
+                        *, fb_height=None) -> Fragments:
     """Rasterize filled triangles (spec 3.5.1) as Mesa softpipe does.
 
     Parameters
@@ -160,9 +114,6 @@ def rasterize_triangles(win, attrs, tris, flat_cols, deriv_groups, bounds,
         (x0, y0, x1, y1): emit only fragments with x0 <= x < x1, y0 <= y < y1.
     fb_height : int, optional
         Framebuffer height (softpipe's y-down origin); defaults to bounds[3].
-    visible : callable, optional
-        ``visible(x, y, z) -> bool mask or None``: fragments to keep (hidden
-        surface removal for opaque draws, fragment_ops.hidden_surface_filter).
 
     Returns
     -------
@@ -173,12 +124,10 @@ def rasterize_triangles(win, attrs, tris, flat_cols, deriv_groups, bounds,
     """
     win, attrs, flat, groups, b, hs = _prep(win, attrs, flat_cols, deriv_groups,
                                             bounds, fb_height)
-    tris = np.asarray(tris, dtype=np.int32).reshape(-1, 3)
-    if tris.shape[0] == 0 or _empty_bounds(b):
-        return Fragments.empty(attrs.shape[1], groups.shape[0])
-    P = win[tris][:, :, :2].copy()
-    P[_nonfinite_rows(win, tris)] = np.nan  # the kernel skips them
-    return _run_triangles(P, tris, win, attrs, flat, groups, b, hs, visible)
+    tris = np.ascontiguousarray(np.asarray(tris, dtype=np.int32).reshape(-1, 3))
+    P = np.ascontiguousarray(win[tris][:, :, :2])
+    return _run(S.setup_triangles, tris.shape[0], win, attrs, flat, groups, b, hs,
+                P, tris, win, attrs, flat, L.TRIANGLE)
 
 
 def _wide_line_quads(win, lines, width):
@@ -257,32 +206,13 @@ def rasterize_lines(win, attrs, lines, flat_cols, deriv_groups, width, bounds,
     """
     win, attrs, flat, groups, b, hs = _prep(win, attrs, flat_cols, deriv_groups,
                                             bounds, fb_height)
-    lines = np.asarray(lines, dtype=np.int32).reshape(-1, 2)
-    if lines.shape[0] == 0 or _empty_bounds(b):
-        return Fragments.empty(attrs.shape[1], groups.shape[0])
-    bad = _nonfinite_rows(win, lines)
+    lines = np.ascontiguousarray(np.asarray(lines, dtype=np.int32).reshape(-1, 2))
     if float(width) > 1.0:
         P, pv = _wide_line_quads(win, lines, width)
-        P[np.repeat(bad, 2)] = np.nan
-        return _run_triangles(P, pv, win, attrs, flat, groups, b, hs)
-
-    lines = np.ascontiguousarray(lines)
-    a, e = lines[:, 0], lines[:, 1]
-    d = win[e, :2] - win[a, :2]
-    coef = np.zeros((lines.shape[0], 2, 3), np.float64)
-    with np.errstate(all="ignore"):
-        inv = 1.0 / (d[:, 0] ** 2 + d[:, 1] ** 2)
-        coef[:, 0, 1] = d[:, 0] * inv
-        coef[:, 0, 2] = d[:, 1] * inv
-        coef[:, 0, 0] = -(coef[:, 0, 1] * win[a, 0] + coef[:, 0, 2] * win[a, 1])
-    coef[~np.isfinite(coef).all(axis=(1, 2))] = 0.0
-    pv = np.ascontiguousarray(np.stack([a, e, e], axis=1), dtype=np.int32)
-    counts = _k.line_count(win, lines, hs, b[0], b[1], b[2], b[3])
-
-    def fill(offsets, xs, ys, prim):
-        _k.line_fill(win, lines, hs, b[0], b[1], b[2], b[3], offsets, xs, ys, prim)
-
-    return _finish(counts, fill, pv, coef, win, attrs, flat, groups, hs)
+        return _run(S.setup_triangles, P.shape[0], win, attrs, flat, groups, b, hs,
+                    np.ascontiguousarray(P), pv, win, attrs, flat, L.TRIANGLE)
+    return _run(S.setup_lines, lines.shape[0], win, attrs, flat, groups, b, hs,
+                lines, win, attrs, flat, L.LINE)
 
 
 def rasterize_points(win, attrs, points, deriv_groups, size, bounds,
@@ -308,15 +238,5 @@ def rasterize_points(win, attrs, points, deriv_groups, size, bounds,
     win, attrs, flat, groups, b, hs = _prep(win, attrs, np.zeros(k, np.bool_),
                                             deriv_groups, bounds, fb_height)
     points = np.ascontiguousarray(np.asarray(points, dtype=np.int32).reshape(-1))
-    if points.shape[0] == 0 or _empty_bounds(b) or not np.isfinite(size):
-        return Fragments.empty(attrs.shape[1], groups.shape[0])
-    pv = np.ascontiguousarray(np.repeat(points[:, None], 3, axis=1))
-    coef = np.zeros((points.shape[0], 2, 3), np.float64)
-    fsize = float(size)
-    counts = _k.point_count(win, points, fsize, hs, b[0], b[1], b[2], b[3])
-
-    def fill(offsets, xs, ys, prim):
-        _k.point_fill(win, points, fsize, hs, b[0], b[1], b[2], b[3],
-                      offsets, xs, ys, prim)
-
-    return _finish(counts, fill, pv, coef, win, attrs, flat, groups, hs)
+    return _run(S.setup_points, points.shape[0], win, attrs, flat, groups, b, hs,
+                points, win, attrs, float(size), L.POINT)

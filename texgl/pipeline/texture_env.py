@@ -4,7 +4,7 @@ One general mechanism, as in Mesa: the legacy modes (REPLACE, MODULATE,
 DECAL, BLEND, ADD) are lowered to COMBINE state by :func:`lower_legacy_env`
 exactly as Mesa's texstate.c ``calculate_derived_texenv`` does, and
 :func:`texture_environment` runs the combiners of all units in one Numba
-kernel (``texgl/pipeline/kernels/combine.py``).
+kernel (``texgl/pipeline/kernels/combine.py``), the one the tile kernel runs.
 """
 
 from __future__ import annotations
@@ -88,14 +88,6 @@ class CombineParams:
         for name in ("rgb_scale", "alpha_scale"):
             if float(getattr(self, name)) not in (1.0, 2.0, 4.0):
                 raise ValueError(f"{name} must be 1, 2 or 4")
-
-    def as_arrays(self):
-        """The kernel's int32 (8,) function/operand row and float32 (2,) scales
-        (see kernels/combine.py)."""
-        ip = np.array([int(self.rgb_func), int(self.alpha_func)]
-                      + [int(o) for o in self.rgb_operands]
-                      + [int(o) for o in self.alpha_operands], dtype=np.int32)
-        return ip, np.array([self.rgb_scale, self.alpha_scale], np.float32)
 
 
 # Mesa's default_combine_state (texstate.c), the starting point of lowering.
@@ -198,6 +190,9 @@ def lower_legacy_env(mode: EnvMode, base: BaseFormat) -> CombineParams:
 def texture_environment(primary, units) -> np.ndarray:
     """Apply the texture environments of all units in order (spec 3.8.13).
 
+    The renderer's combiner kernel (``kernels.combine.combine_unit``, the one
+    the tile kernel runs) over a stream.
+
     Parameters
     ----------
     primary : array_like of float32, shape (n, 4)
@@ -216,43 +211,47 @@ def texture_environment(primary, units) -> np.ndarray:
     ndarray of float32, shape (n, 4)
         The colour after the last unit, each unit's result clamped to [0, 1].
     """
-    primary = np.asarray(primary, dtype=np.float32)      # a strided view is fine
+    primary = np.asarray(primary, dtype=np.float32)
     n = primary.shape[0]
-    texels = {}
+    if len(units) > K.ROW_ZERO - K.ROW_TEXTURE0:
+        raise ValueError(f"at most {K.ROW_ZERO - K.ROW_TEXTURE0} texture units")
+    src = np.zeros((K.SRC_ROWS, 4, n), np.float32)
+    src[K.ROW_PRIMARY] = primary.T
+    src[K.ROW_PREVIOUS] = primary.T
     for k, unit in enumerate(units):
         if unit is not None:
             tex = np.asarray(unit[2], dtype=np.float32)
             if tex.shape != (n, 4):
                 raise ValueError(f"unit {k} texels must be ({n}, 4), got {tex.shape}")
-            texels[k] = tex
-    prev = primary
+            src[K.ROW_TEXTURE0 + k] = tex.T
     for k, unit in enumerate(units):
         if unit is None:
             continue                      # disabled unit: PREVIOUS passes through
         comb, env, _ = unit
-        env = np.asarray(env, np.float32).reshape(1, -1)
-        if env.shape != (1, 4):
+        env = np.asarray(env, np.float32).reshape(-1)
+        if env.shape != (4,):
             raise ValueError("env_color needs 4 components")
+        src[K.ROW_CONSTANT] = env[:, None]
 
-        def source(s, k=k, env=env, prev=prev):
-            code = _source_code(s)
+        def row(code, k=k):
+            code = _source_code(code)
             if code == K.SRC_PREVIOUS:
-                return prev
+                return K.ROW_PREVIOUS
             if code == K.SRC_PRIMARY:
-                return primary
+                return K.ROW_PRIMARY
             if code == K.SRC_CONSTANT:
-                return env
+                return K.ROW_CONSTANT
             u = k if code == K.SRC_TEXTURE else code - K.SRC_TEXTURE0
             # A TEXTUREn naming a unit without texels reads (0, 0, 0, 0), as Mesa.
-            return texels.get(u, _ZERO_ROW)
+            has = 0 <= u < len(units) and units[u] is not None
+            return K.ROW_TEXTURE0 + u if has else K.ROW_ZERO
 
-        ip, fp = comb.as_arrays()
-        out = prev if prev is not primary else np.empty((n, 4), np.float32)
+        rrow = np.array([row(x) for x in comb.rgb_sources], np.int64)
+        arow = np.array([row(x) for x in comb.alpha_sources], np.int64)
         if n:
-            K.combine_unit(*(source(s) for s in comb.rgb_sources),
-                           *(source(s) for s in comb.alpha_sources), ip, fp, out)
-        prev = out
-    return prev.copy() if prev is primary else prev
-
-
-_ZERO_ROW = np.zeros((1, 4), np.float32)
+            K.combine_unit(n, int(comb.rgb_func), int(comb.alpha_func),
+                           np.array([int(o) for o in comb.rgb_operands], np.int64),
+                           np.array([int(o) for o in comb.alpha_operands], np.int64),
+                           rrow, arow, np.float32(comb.rgb_scale), np.float32(comb.alpha_scale),
+                           src)
+    return np.ascontiguousarray(src[K.ROW_PREVIOUS].T)

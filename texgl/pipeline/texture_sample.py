@@ -35,6 +35,7 @@ from functools import lru_cache
 import numpy as np
 
 from texgl.pipeline.modes import BaseFormat, Filter, TextureTarget, Wrap
+from texgl.pipeline.kernels import layout as L
 from texgl.pipeline.kernels import sample as K
 
 MAX_TEXTURE_LOD_BIAS = 16.0
@@ -177,13 +178,19 @@ class SamplerParams:
 
 @dataclass(frozen=True, eq=False)
 class MipmapImages:
-    """The levels of a complete texture packed into flat arrays.
+    """The levels of a complete texture packed into one blob (kernels/layout.py TB_*).
+
+    Texels whose components are all stored with at most 8 bits are packed
+    as one RGBA code word each, decoded exactly at fetch (8-bit channels as
+    ``code / 255``, others through a per-channel table); wider formats keep
+    float32 RGBA.  Either way the sampler sees the values texture_format
+    stored.
 
     Attributes
     ----------
     target : TextureTarget
-    texels : ndarray of float32, shape (T, 4)
-        All levels of all faces, each level row-major (z, y, x).
+    blob : ndarray of uint32
+        Header, level table, code table and texels (see kernels/layout.py).
     offsets : ndarray of int64, shape (F * L,)
         First texel of level l of face f at index f * L + l.
     sizes : ndarray of int32, shape (F * L, 3)
@@ -193,7 +200,7 @@ class MipmapImages:
     """
 
     target: TextureTarget
-    texels: np.ndarray
+    blob: np.ndarray
     offsets: np.ndarray
     sizes: np.ndarray
     nfaces: int
@@ -204,9 +211,53 @@ class MipmapImages:
         """(width, height, depth) of the base level."""
         return tuple(int(v) for v in self.sizes[0])
 
+    @property
+    def storage(self) -> int:
+        """layout.STORAGE_* of the texels."""
+        return int(self.blob[L.TB_STORAGE])
 
-def pack_levels(target: TextureTarget, faces: list) -> MipmapImages:
-    """Pack the levels of a complete texture for :func:`sample_texture`.
+    @property
+    def nbytes(self) -> int:
+        return int(self.blob.nbytes)
+
+
+def _channel_codes(values: np.ndarray, bits: int):
+    """Codes and code->value table of one channel stored with ``bits`` <= 8 bits,
+    or None when some value is not exactly code / (2^bits - 1)."""
+    m = np.float32((1 << bits) - 1)
+    codes = np.rint(values * m)
+    if not np.isfinite(codes).all() or codes.min(initial=0) < 0 or codes.max(initial=0) > m:
+        return None
+    codes = codes.astype(np.uint32)
+    table = np.zeros(256, np.float32)
+    table[: int(m) + 1] = np.arange(int(m) + 1, dtype=np.float32) / m
+    if not np.array_equal(table[codes], values):
+        return None
+    return codes, table
+
+
+def _pack_codes(texels: np.ndarray, bits):
+    """(storage, words (T,), table (4, 256)) for texels (T, 4), or None to keep floats."""
+    words = np.zeros(texels.shape[0], np.uint32)
+    table = np.zeros((4, 256), np.float32)
+    all8 = True
+    for c in range(4):
+        b = 8 if bits is None or bits[c] <= 0 else int(bits[c])   # constant channels: 0 or 1
+        if b > 8:
+            return None
+        got = _channel_codes(texels[:, c], b)
+        if got is None and b != 8:
+            b, got = 8, _channel_codes(texels[:, c], 8)
+        if got is None:
+            return None
+        codes, table[c] = got
+        all8 &= b == 8
+        words |= codes << np.uint32(8 * c)
+    return (L.STORAGE_CODES8 if all8 else L.STORAGE_LUT), words, table
+
+
+def pack_levels(target: TextureTarget, faces: list, bits=None) -> MipmapImages:
+    """Pack the levels of a complete texture for the sampler.
 
     Parameters
     ----------
@@ -217,6 +268,11 @@ def pack_levels(target: TextureTarget, faces: list) -> MipmapImages:
         maps in the order +X, -X, +Y, -Y, +Z, -Z): a float32 (d, h, w, 4)
         RGBA array already expanded from its base format (d = 1 for 1D/2D,
         h = 1 for 1D).
+    bits : sequence of 4 int, optional
+        Bits stored per expanded component (TexFormat.rgba_bits; 0 = constant).
+        Components of at most 8 bits are packed as codes when every value is
+        exactly representable; otherwise (or for wider components) the
+        texels stay float32.
 
     Returns
     -------
@@ -249,13 +305,37 @@ def pack_levels(target: TextureTarget, faces: list) -> MipmapImages:
             sizes[f * nl + i] = (w, h, d)
             chunks.append(a.reshape(-1, 4))
             total += d * h * w
-    texels = np.ascontiguousarray(np.concatenate(chunks, axis=0), dtype=np.float32)
-    return MipmapImages(target, texels, offsets, sizes, nf, nl)
+    texels = np.concatenate(chunks, axis=0) if len(chunks) > 1 else chunks[0]
+    packed = _pack_codes(texels, bits)
+    levels_at = L.TB_HEADER
+    lut_at = levels_at + 4 * nf * nl
+    data_at = lut_at + 4 * 256
+    if packed is None:
+        storage, table = L.STORAGE_FLOAT, np.zeros((4, 256), np.float32)
+        data = np.ascontiguousarray(texels, np.float32).view(np.uint32).reshape(-1)
+    else:
+        storage, data, table = packed
+    blob = np.empty(data_at + data.size, np.uint32)
+    blob[: L.TB_HEADER] = 0
+    blob[L.TB_STORAGE] = storage
+    blob[L.TB_TARGET] = int(target)
+    blob[L.TB_NFACES] = nf
+    blob[L.TB_NLEVELS] = nl
+    blob[L.TB_LEVELS] = levels_at
+    blob[L.TB_LUT] = lut_at
+    blob[L.TB_DATA] = data_at
+    table_rows = np.empty((nf * nl, 4), np.uint32)
+    table_rows[:, 0] = offsets
+    table_rows[:, 1:] = sizes
+    blob[levels_at:lut_at] = table_rows.reshape(-1)
+    blob[lut_at:data_at] = table.view(np.uint32).reshape(-1)
+    blob[data_at:] = data
+    return MipmapImages(target, blob, offsets, sizes, nf, nl)
 
 
 @lru_cache(maxsize=256)
 def _plan(params: SamplerParams, nlevels: int):
-    """Choose the kernel and build the integer parameters, once per state."""
+    """The sampler's kernel parameters (K.IP_*), chosen once per state."""
     min_img = image_filter(params.min_filter)
     mipmapped = params.min_filter in _MIPMAP_FILTERS
     aniso = (
@@ -266,7 +346,7 @@ def _plan(params: SamplerParams, nlevels: int):
     # With no mipmap choice and matching image filters, lambda cannot change
     # the result (softpipe funcs_none_no_filter_select): skip it.
     single = (not aniso) and min_img == params.mag_filter and (not mipmapped or nlevels == 1)
-    ip = np.zeros(K.IP_COUNT, np.int32)
+    ip = np.zeros(K.IP_COUNT, np.int64)
     ip[K.IP_TARGET] = int(params.target)
     ip[K.IP_MIN_FILTER] = int(params.min_filter)
     ip[K.IP_MAG_FILTER] = int(params.mag_filter)
@@ -274,10 +354,13 @@ def _plan(params: SamplerParams, nlevels: int):
     ip[K.IP_WRAP_T] = int(params.wrap_t)
     ip[K.IP_WRAP_R] = int(params.wrap_r)
     ip[K.IP_ANISO] = int(aniso)
-    return single, int(params.mag_filter), ip
+    ip[K.IP_SINGLE] = int(single)
+    ip.setflags(write=False)
+    return single, ip
 
 
-def _fparams(params: SamplerParams, unit_lod_bias: float) -> np.ndarray:
+def sampler_floats(params: SamplerParams, unit_lod_bias: float = 0.0) -> np.ndarray:
+    """The sampler's float parameters (K.FP_*): border, LOD range, bias, switch, anisotropy."""
     fp = np.zeros(K.FP_COUNT, np.float32)
     fp[0:4] = params.border_color
     min_lod = max(float(params.min_lod), 0.0)  # Mesa: "only positive values"
@@ -294,6 +377,12 @@ def _fparams(params: SamplerParams, unit_lod_bias: float) -> np.ndarray:
     return fp
 
 
+def sampler_ints(images: MipmapImages, params: SamplerParams) -> np.ndarray:
+    """The sampler's integer parameters (K.IP_*) for ``images``."""
+    _check(images, params)
+    return _plan(params, images.nlevels)[1]
+
+
 def _check(images: MipmapImages, params: SamplerParams):
     if images.target != params.target:
         raise ValueError(
@@ -305,6 +394,9 @@ def _check(images: MipmapImages, params: SamplerParams):
 def sample_texture(images: MipmapImages, params: SamplerParams, coords, derivs,
                    unit_lod_bias: float = 0.0) -> np.ndarray:
     """Filter a texture at every fragment (spec 3.8.6-3.8.9).
+
+    The same kernel (``kernels.sample.sample_unit``) samples the fragments
+    of a tile in the renderer; this runs it over a stream.
 
     Parameters
     ----------
@@ -329,28 +421,24 @@ def sample_texture(images: MipmapImages, params: SamplerParams, coords, derivs,
         Filtered RGBA.
     """
     _check(images, params)
-    # A strided view (a column group of the fragments' varyings) is fine: the
-    # kernel reads rows, so no copy is made.
-    coords = np.asarray(coords, dtype=np.float32)
+    coords = np.ascontiguousarray(coords, dtype=np.float32)
     n = coords.shape[0]
     if coords.ndim != 2 or coords.shape[1] != 4:
         raise ValueError(f"coords must be (n, 4), got {coords.shape}")
     out = np.empty((n, 4), np.float32)
     if n == 0:
         return out
-    single, magf, ip = _plan(params, images.nlevels)
-    fp = _fparams(params, unit_lod_bias)
+    single, ip = _plan(params, images.nlevels)
     if single:
-        K.sample_single_filter(images.texels, images.offsets, images.sizes,
-                               images.nlevels, coords, ip, fp, magf, out)
-        return out
-    if derivs is None:
+        derivs = np.zeros((0, 6), np.float32)
+    elif derivs is None:
         raise ValueError("this sampler needs derivatives for its level of detail")
-    derivs = np.asarray(derivs, dtype=np.float32)
-    if derivs.shape != (n, 6):
-        raise ValueError(f"derivs must be ({n}, 6), got {derivs.shape}")
-    K.sample_general(images.texels, images.offsets, images.sizes, images.nlevels,
-                     K.LOG2_TABLE, K.EWA_LUT, coords, derivs, ip, fp, out)
+    else:
+        derivs = np.ascontiguousarray(derivs, dtype=np.float32)
+        if derivs.shape != (n, 6):
+            raise ValueError(f"derivs must be ({n}, 6), got {derivs.shape}")
+    K.sample_stream(images.blob, ip, sampler_floats(params, unit_lod_bias), coords, derivs,
+                    out, K.LOG2_TABLE, K.EWA_LUT)
     return out
 
 
@@ -360,7 +448,7 @@ def needs_derivatives(images: MipmapImages, params: SamplerParams) -> bool:
     False when one image filter applies everywhere (MIN and MAG the same, no
     mipmaps, no anisotropy): the rasterizer can then skip the derivatives.
     """
-    single, _, _ = _plan(params, images.nlevels)
+    single, _ = _plan(params, images.nlevels)
     return not single
 
 

@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..pipeline import draw as pipeline_draw
-from ..pipeline.fragment_ops import (BlendParams, FragmentOpsParams, StencilParams,
-                                     hidden_surface_filter)
+from ..pipeline.fragment_ops import BlendParams, FragmentOpsParams, StencilParams
 from ..pipeline.modes import Face
 from . import limits
 
@@ -74,7 +73,6 @@ def draw_params(ctx) -> pipeline_draw.DrawParams:
         bounds=draw_bounds(ctx),
         fb_height=ctx.framebuffer.height,
         fragment_ops=ops,
-        visible=hidden_surface_filter(ctx.framebuffer, ops),
         shade_model=ra.shade_model,
         cull_face=ra.cull_face if ra.cull_face_enabled else None,
         front_face=ra.front_face,

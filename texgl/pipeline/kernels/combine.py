@@ -15,20 +15,15 @@ Mirrors the program Mesa generates for fixed-function texturing
 * a TEXTUREn source naming a unit without a texel reads (0, 0, 0, 0), as
   Mesa's load_texture does for a disabled unit.
 
-The caller (texture_env.py) resolves each unit's six sources to arrays
-once per unit, so the fragment loop only applies operands and functions.
-A source array has n rows, or one row (CONSTANT, a missing TEXTUREn) that
-every fragment reads.
-
-Integer parameters ``ip`` (int32 (8,)): 0 rgb_func, 1 alpha_func,
-2-4 rgb operands, 5-7 alpha operands.  Floats ``fp`` (float32 (2,)): rgb
-scale, alpha scale.
+The caller resolves each argument's source to a row of one stacked buffer
+once per unit and batch (PREVIOUS, PRIMARY_COLOR, CONSTANT, each unit's
+texel, zeros), so the fragment loop only applies operands and functions.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from ..modes import CombineFunc as _F, CombineOperand as _O, CombineSource as _S
 
@@ -61,22 +56,31 @@ _FHALF = np.float32(0.5)
 _F2 = np.float32(2.0)
 
 
+# Rows of the stacked source buffer ``src`` (float32 (SRC_ROWS, 4, B)) the
+# tile kernel keeps per batch: every argument names one row.
+ROW_PREVIOUS = 0
+ROW_PRIMARY = 1
+ROW_CONSTANT = 2
+ROW_TEXTURE0 = 3          # + unit
+ROW_ZERO = 11             # a TEXTUREn whose unit has no texels reads (0, 0, 0, 0)
+SRC_ROWS = 12
+
+
 @njit(cache=True, inline="always")
-def _operand(op, arr, i, c):
+def _operand(op, src, row, i, c):
     """Channel c (0-2) of an RGB operand, or the alpha operand when c == 3."""
-    row = i if arr.shape[0] > 1 else i - i   # same integer type as i (parfor index)
     if c == 3:
         # Alpha operands: SRC_ALPHA / ONE_MINUS_SRC_ALPHA (colour ops act alike).
         if op == OP_ONE_MINUS_SRC_ALPHA or op == OP_ONE_MINUS_SRC_COLOR:
-            return _F1 - arr[row, 3]
-        return arr[row, 3]
+            return _F1 - src[row, 3, i]
+        return src[row, 3, i]
     if op == OP_SRC_COLOR:
-        return arr[row, c]
+        return src[row, c, i]
     if op == OP_ONE_MINUS_SRC_COLOR:
-        return _F1 - arr[row, c]
+        return _F1 - src[row, c, i]
     if op == OP_SRC_ALPHA:
-        return arr[row, 3]
-    return _F1 - arr[row, 3]
+        return src[row, 3, i]
+    return _F1 - src[row, 3, i]
 
 
 @njit(cache=True, inline="always")
@@ -102,50 +106,47 @@ def _clamp01(x):
     return min(max(x, _F0), _F1)
 
 
-@njit(cache=True, parallel=True)
-def combine_unit(r0, r1, r2, s0, s1, s2, ip, fp, out):
-    """One texture unit's combiner over all fragments (spec 3.8.13).
+@njit(cache=True, error_model="numpy")
+def combine_unit(m, rf, af, rop, aop, rrow, arow, rgb_scale, alpha_scale, src):
+    """One texture unit's combiner over fragments 0..m-1 (spec 3.8.13).
 
-    Parameters
-    ----------
-    r0, r1, r2 : float32 (n or 1, 4)
-        The RGB arguments' sources.
-    s0, s1, s2 : float32 (n or 1, 4)
-        The alpha arguments' sources.
-    ip : int32 (8,), fp : float32 (2,)
-        See the module docstring.
-    out : float32 (n, 4)
-        May be one of the sources (the PREVIOUS array): each fragment reads
-        its own row before writing it.
+    ``rf``/``af`` are the RGB and alpha functions, ``rop``/``aop`` (3,) the
+    operands and ``rrow``/``arow`` (3,) the rows of ``src`` (float32
+    (SRC_ROWS, 4, B)) that hold each argument's source.  The result, scaled
+    and clamped once, replaces ``src[ROW_PREVIOUS]``: each fragment reads
+    all its arguments before its result is written.
     """
-    rf = ip[0]
-    af = ip[1]
-    rgb_scale = fp[0]
-    alpha_scale = fp[1]
     dot3 = rf >= DOT3_RGB
     if rf >= DOT3_RGB_EXT:
         rgb_scale = _F1            # EXT_texture_env_dot3 ignores RGB_SCALE
     dot3_alpha = rf == DOT3_RGBA or rf == DOT3_RGBA_EXT
     if rf == DOT3_RGBA_EXT:
         alpha_scale = _F1
-    for i in prange(out.shape[0]):
+    r0, r1, r2 = rrow[0], rrow[1], rrow[2]
+    s0, s1, s2 = arow[0], arow[1], arow[2]
+    o0, o1, o2 = rop[0], rop[1], rop[2]
+    for i in range(m):
         if dot3:
             d = _F0
             for c in range(3):
-                d += (_operand(ip[2], r0, i, c) - _FHALF) * (_operand(ip[3], r1, i, c) - _FHALF)
+                d += (_operand(o0, src, r0, i, c) - _FHALF) * (_operand(o1, src, r1, i, c) - _FHALF)
             d = _F2 * _F2 * d
             cr = d
             cg = d
             cb = d
         else:
-            cr = _func(rf, _operand(ip[2], r0, i, 0), _operand(ip[3], r1, i, 0), _operand(ip[4], r2, i, 0))
-            cg = _func(rf, _operand(ip[2], r0, i, 1), _operand(ip[3], r1, i, 1), _operand(ip[4], r2, i, 1))
-            cb = _func(rf, _operand(ip[2], r0, i, 2), _operand(ip[3], r1, i, 2), _operand(ip[4], r2, i, 2))
+            cr = _func(rf, _operand(o0, src, r0, i, 0), _operand(o1, src, r1, i, 0),
+                       _operand(o2, src, r2, i, 0))
+            cg = _func(rf, _operand(o0, src, r0, i, 1), _operand(o1, src, r1, i, 1),
+                       _operand(o2, src, r2, i, 1))
+            cb = _func(rf, _operand(o0, src, r0, i, 2), _operand(o1, src, r1, i, 2),
+                       _operand(o2, src, r2, i, 2))
         if dot3_alpha:
             ca = cr
         else:
-            ca = _func(af, _operand(ip[5], s0, i, 3), _operand(ip[6], s1, i, 3), _operand(ip[7], s2, i, 3))
-        out[i, 0] = _clamp01(cr * rgb_scale)
-        out[i, 1] = _clamp01(cg * rgb_scale)
-        out[i, 2] = _clamp01(cb * rgb_scale)
-        out[i, 3] = _clamp01(ca * alpha_scale)
+            ca = _func(af, _operand(aop[0], src, s0, i, 3), _operand(aop[1], src, s1, i, 3),
+                       _operand(aop[2], src, s2, i, 3))
+        src[ROW_PREVIOUS, 0, i] = _clamp01(cr * rgb_scale)
+        src[ROW_PREVIOUS, 1, i] = _clamp01(cg * rgb_scale)
+        src[ROW_PREVIOUS, 2, i] = _clamp01(cb * rgb_scale)
+        src[ROW_PREVIOUS, 3, i] = _clamp01(ca * alpha_scale)

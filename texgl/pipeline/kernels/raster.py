@@ -7,22 +7,21 @@ therefore take the framebuffer height ``hs`` and mirror each primitive into
 that frame before walking it, so ties (centres exactly on an edge) and
 float32 rounding fall the same way as on softpipe.
 
-Attributes are evaluated afterwards, for every fragment independently, from
-per-primitive barycentric planes in float64 in texgl's y-up frame (softpipe
-uses float32 plane coefficients; the difference is far below 8-bit colour
-precision).
+Each primitive kind has a *set-up* function, run once when the primitive is
+drawn (kernels/setup.py stores its result, ``geom`` float64 (12,), in the
+deferred frame), and a *cover* function, run once per (primitive, tile) by
+the tile kernel: it walks only the rows and columns inside a rectangle.
+Splitting the walk there changes nothing: a primitive covers the same
+pixels whatever the tiles.
 
-Three coverage kernels (triangles, width-1 lines, points) each come as a
-count pass and a fill pass over primitives with ``prange``; a prefix sum in
-between gives every primitive its slice of the output, which keeps fragments
-in primitive order.  One shading kernel then fills z, varyings and texture
-coordinate derivatives for all fragments.
+Attributes are evaluated afterwards, for every fragment independently, from
+per-primitive barycentric planes (kernels/setup.py, kernels/tile.py).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 _F0 = np.float32(0.0)
 _F1 = np.float32(1.0)
@@ -132,32 +131,45 @@ def _tri_edges(x0, y0, x1, y1, x2, y2, hs):
 
 
 @njit(cache=True, error_model="numpy")
-def _tri_ok(P, i):
-    for v in range(3):
-        for c in range(2):
-            a = P[i, v, c]
-            if not np.isfinite(a) or abs(a) > _COORD_LIMIT:
-                return False
+def tri_setup(x0, y0, x1, y1, x2, y2, hs, geom):
+    """Store triangle (window x, y, y up) edge walks in ``geom``; False if it covers nothing."""
+    for v in (x0, y0, x1, y1, x2, y2):
+        if not np.isfinite(v) or abs(v) > _COORD_LIMIT:
+            return False
+    (ok, _, sy1, n1, sy2, n2, lsx1, ldx1, rsx1, rdx1,
+     lsx2, ldx2, rsx2, rdx2) = _tri_edges(x0, y0, x1, y1, x2, y2, hs)
+    if not ok:
+        return False
+    geom[0] = sy1
+    geom[1] = n1
+    geom[2] = sy2
+    geom[3] = n2
+    geom[4] = lsx1
+    geom[5] = ldx1
+    geom[6] = rsx1
+    geom[7] = rdx1
+    geom[8] = lsx2
+    geom[9] = ldx2
+    geom[10] = rsx2
+    geom[11] = rdx2
     return True
 
 
 @njit(cache=True, error_model="numpy")
-def _tri_walk(P, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write):
-    """Walk triangle ``i``; count (and if ``write``, store) covered pixels."""
-    if not _tri_ok(P, i):
-        return 0
-    e = _tri_edges(P[i, 0, 0], P[i, 0, 1], P[i, 1, 0], P[i, 1, 1],
-                   P[i, 2, 0], P[i, 2, 1], hs)
-    if not e[0]:
-        return 0
+def tri_cover(g, hs, bx0, by0, bx1, by1, cover, n):
+    """Append the pixels of the triangle walked by ``g`` inside [bx0, bx1) x [by0, by1)
+    to ``cover`` (x row 0, y row 1) from entry ``n``; returns the new count."""
     miny = hs - by1  # bounds in softpipe's rows
     maxy = hs - by0
-    n = 0
     for half in range(2):
-        if half == 0:
-            sy, lines, lsx, ldx, rsx, rdx = e[2], e[3], e[6], e[7], e[8], e[9]
-        else:
-            sy, lines, lsx, ldx, rsx, rdx = e[4], e[5], e[10], e[11], e[12], e[13]
+        h = 0 if half == 0 else 2
+        f = 4 if half == 0 else 8
+        sy = np.int64(g[h])
+        lines = np.int64(g[h + 1])
+        lsx = np.float32(g[f])
+        ldx = np.float32(g[f + 1])
+        rsx = np.float32(g[f + 2])
+        rdx = np.float32(g[f + 3])
         j0 = max(np.int64(0), miny - sy)
         j1 = min(lines, maxy - sy)
         for j in range(j0, j1):
@@ -168,37 +180,12 @@ def _tri_walk(P, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write):
                 left = bx0
             if right > bx1:
                 right = bx1
-            if left < right:
-                if write:
-                    row = hs - 1 - (sy + j)
-                    for x in range(left, right):
-                        xs[start + n] = x
-                        ys[start + n] = row
-                        prim[start + n] = i
-                        n += 1
-                else:
-                    n += right - left
+            row = hs - 1 - (sy + j)
+            for x in range(left, right):
+                cover[0, n] = x
+                cover[1, n] = row
+                n += 1
     return n
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def tri_count(P, hs, bx0, by0, bx1, by1):
-    """Fragments per triangle; ``P`` is float64 (m, 3, 2) window x, y."""
-    m = P.shape[0]
-    counts = np.zeros(m, np.int64)
-    dummy_i = np.empty(0, np.int32)
-    for i in prange(m):
-        counts[i] = _tri_walk(P, i, hs, bx0, by0, bx1, by1,
-                              dummy_i, dummy_i, dummy_i, 0, False)
-    return counts
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def tri_fill(P, hs, bx0, by0, bx1, by1, offsets, xs, ys, prim):
-    """Write pixel x, y and primitive index of every fragment."""
-    m = P.shape[0]
-    for i in prange(m):
-        _tri_walk(P, i, hs, bx0, by0, bx1, by1, xs, ys, prim, offsets[i], True)
 
 
 # --------------------------------------------------------------------------
@@ -207,38 +194,50 @@ def tri_fill(P, hs, bx0, by0, bx1, by1, offsets, xs, ys, prim):
 
 
 @njit(cache=True, error_model="numpy")
-def _line_setup(win, a, b, hs):
-    """Integer endpoints in softpipe's frame, or ok=False."""
-    for v in (a, b):
-        for c in range(4):
-            if not np.isfinite(win[v, c]):
-                return (False, 0, 0, 0, 0)
-        if abs(win[v, 0]) > _COORD_LIMIT or abs(win[v, 1]) > _COORD_LIMIT:
-            return (False, 0, 0, 0, 0)
+def line_setup(xa, ya, za, wa, xb, yb, zb, wb, hs, geom):
+    """Store a width-1 line's integer end points (softpipe's frame) in ``geom``."""
+    for v in (xa, ya, za, wa, xb, yb, zb, wb):
+        if not np.isfinite(v):
+            return False
+    if abs(xa) > _COORD_LIMIT or abs(ya) > _COORD_LIMIT or abs(xb) > _COORD_LIMIT \
+            or abs(yb) > _COORD_LIMIT:
+        return False
     fhs = np.float64(hs)
-    X0 = np.float32(win[a, 0])
-    X1 = np.float32(win[b, 0])
-    Y0 = np.float32(fhs - win[a, 1])
-    Y1 = np.float32(fhs - win[b, 1])
+    X0 = np.float32(xa)
+    X1 = np.float32(xb)
+    Y0 = np.float32(fhs - ya)
+    Y1 = np.float32(fhs - yb)
     # softpipe truncates the float window position toward zero.
     ix0 = np.int64(X0)
     ix1 = np.int64(X1)
     iy0 = np.int64(Y0)
     iy1 = np.int64(Y1)
     if ix0 == ix1 and iy0 == iy1:
-        return (False, 0, 0, 0, 0)
+        return False
     fdx = X1 - X0
     fdy = Y1 - Y0
     if fdx * fdx + fdy * fdy == _F0:
-        return (False, 0, 0, 0, 0)
-    return (True, ix0, iy0, ix1, iy1)
+        return False
+    geom[0] = ix0
+    geom[1] = iy0
+    geom[2] = ix1
+    geom[3] = iy1
+    return True
 
 
 @njit(cache=True, error_model="numpy")
-def _line_walk(win, lines, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write):
-    ok, x0, y0, x1, y1 = _line_setup(win, lines[i, 0], lines[i, 1], hs)
-    if not ok:
-        return 0
+def line_cover(g, hs, bx0, by0, bx1, by1, cover, n):
+    """Append the Bresenham pixels of line ``g`` inside the bounds.
+
+    softpipe plots ``max(|dx|, |dy|)`` pixels from the first end point and
+    never the last.  Pixel k of such a walk of length ``major`` steps the
+    minor axis floor((2 minor k + major) / (2 major)) times; the closed form
+    lets the walk start at the first step inside the bounds.
+    """
+    x0 = np.int64(g[0])
+    y0 = np.int64(g[1])
+    x1 = np.int64(g[2])
+    y1 = np.int64(g[3])
     dx = x1 - x0
     dy = y1 - y0
     xstep = 1
@@ -251,9 +250,6 @@ def _line_walk(win, lines, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write
         ystep = -1
     miny = hs - by1
     maxy = hs - by0
-    # Pixel k of a Bresenham walk of length `major` (the end point excluded)
-    # steps the minor axis floor((2*minor*k + major) / (2*major)) times; the
-    # closed form lets us start at the first step inside the bounds.
     if dx > dy:
         major, minor = dx, dy
         lo, hi, p0, pstep = bx0, bx1, x0, xstep
@@ -268,7 +264,6 @@ def _line_walk(win, lines, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write
         k1 = p0 - lo + 1
     k0 = max(k0, np.int64(0))
     k1 = min(k1, major)
-    n = 0
     for k in range(k0, k1):
         q = (2 * minor * k + major) // (2 * major)
         if dx > dy:
@@ -279,33 +274,10 @@ def _line_walk(win, lines, i, hs, bx0, by0, bx1, by1, xs, ys, prim, start, write
             px = x0 + xstep * q
         if px < bx0 or px >= bx1 or py < miny or py >= maxy:
             continue
-        if write:
-            xs[start + n] = px
-            ys[start + n] = hs - 1 - py
-            prim[start + n] = i
+        cover[0, n] = px
+        cover[1, n] = hs - 1 - py
         n += 1
     return n
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def line_count(win, lines, hs, bx0, by0, bx1, by1):
-    """Fragments per width-1 line."""
-    m = lines.shape[0]
-    counts = np.zeros(m, np.int64)
-    dummy_i = np.empty(0, np.int32)
-    for i in prange(m):
-        counts[i] = _line_walk(win, lines, i, hs, bx0, by0, bx1, by1,
-                               dummy_i, dummy_i, dummy_i, 0, False)
-    return counts
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def line_fill(win, lines, hs, bx0, by0, bx1, by1, offsets, xs, ys, prim):
-    """Write pixel x, y and primitive index of every line fragment."""
-    m = lines.shape[0]
-    for i in prange(m):
-        _line_walk(win, lines, i, hs, bx0, by0, bx1, by1,
-                   xs, ys, prim, offsets[i], True)
 
 
 # --------------------------------------------------------------------------
@@ -314,212 +286,47 @@ def line_fill(win, lines, hs, bx0, by0, bx1, by1, offsets, xs, ys, prim):
 
 
 @njit(cache=True, error_model="numpy")
-def _point_rect(win, v, size, hs):
-    """Covered rectangle [xa, xb) x [ya, yb) in softpipe's frame."""
-    for c in range(4):
-        if not np.isfinite(win[v, c]):
-            return (False, 0, 0, 0, 0)
-    if abs(win[v, 0]) > _COORD_LIMIT or abs(win[v, 1]) > _COORD_LIMIT:
-        return (False, 0, 0, 0, 0)
-    X = np.float32(win[v, 0])
-    Y = np.float32(np.float64(hs) - win[v, 1])
+def point_setup(x, y, z, w, size, hs, geom):
+    """Store a point's covered rectangle (softpipe's frame) in ``geom``."""
+    for v in (x, y, z, w):
+        if not np.isfinite(v):
+            return False
+    if abs(x) > _COORD_LIMIT or abs(y) > _COORD_LIMIT or not np.isfinite(size):
+        return False
+    X = np.float32(x)
+    Y = np.float32(np.float64(hs) - y)
     fsize = np.float32(size)
     half = _HALF * fsize
     if half <= _HALF:
         xa = np.int64(X)
         ya = np.int64(Y)
-        return (True, xa, ya, xa + 1, ya + 1)
-    # softpipe's square point: offsets 0.75 / 0.25 (in double), sizes
-    # truncated to an integer.
-    xa = np.int64(np.float64(X) + 0.75 - np.float64(half))
-    ya = np.int64(np.float64(Y) + 0.25 - np.float64(half))
-    isz = np.int64(fsize)
-    return (True, xa, ya, xa + isz, ya + isz)
+        xb = xa + 1
+        yb = ya + 1
+    else:
+        # softpipe's square point: offsets 0.75 / 0.25 (in double), sizes
+        # truncated to an integer.
+        xa = np.int64(np.float64(X) + 0.75 - np.float64(half))
+        ya = np.int64(np.float64(Y) + 0.25 - np.float64(half))
+        isz = np.int64(fsize)
+        xb = xa + isz
+        yb = ya + isz
+    geom[0] = xa
+    geom[1] = ya
+    geom[2] = xb
+    geom[3] = yb
+    return True
 
 
 @njit(cache=True, error_model="numpy")
-def _point_walk(win, points, i, size, hs, bx0, by0, bx1, by1,
-                xs, ys, prim, start, write):
-    ok, xa, ya, xb, yb = _point_rect(win, points[i], size, hs)
-    if not ok:
-        return 0
-    xa = max(xa, np.int64(bx0))
-    xb = min(xb, np.int64(bx1))
-    ya = max(ya, hs - by1)
-    yb = min(yb, hs - by0)
-    if xa >= xb or ya >= yb:
-        return 0
-    if not write:
-        return (xb - xa) * (yb - ya)
-    n = 0
+def point_cover(g, hs, bx0, by0, bx1, by1, cover, n):
+    """Append the pixels of point rectangle ``g`` inside the bounds."""
+    xa = max(np.int64(g[0]), np.int64(bx0))
+    xb = min(np.int64(g[2]), np.int64(bx1))
+    ya = max(np.int64(g[1]), hs - by1)
+    yb = min(np.int64(g[3]), hs - by0)
     for Y in range(ya, yb):
         for x in range(xa, xb):
-            xs[start + n] = x
-            ys[start + n] = hs - 1 - Y
-            prim[start + n] = i
+            cover[0, n] = x
+            cover[1, n] = hs - 1 - Y
             n += 1
     return n
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def point_count(win, points, size, hs, bx0, by0, bx1, by1):
-    """Fragments per point."""
-    m = points.shape[0]
-    counts = np.zeros(m, np.int64)
-    dummy_i = np.empty(0, np.int32)
-    for i in prange(m):
-        counts[i] = _point_walk(win, points, i, size, hs, bx0, by0, bx1, by1,
-                                dummy_i, dummy_i, dummy_i, 0, False)
-    return counts
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def point_fill(win, points, size, hs, bx0, by0, bx1, by1, offsets, xs, ys, prim):
-    """Write pixel x, y and primitive index of every point fragment."""
-    m = points.shape[0]
-    for i in prange(m):
-        _point_walk(win, points, i, size, hs, bx0, by0, bx1, by1,
-                    xs, ys, prim, offsets[i], True)
-
-
-# --------------------------------------------------------------------------
-# Shading: depth, perspective-correct varyings, quad derivatives
-# --------------------------------------------------------------------------
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def prim_planes(pv, coef, win, attrs):
-    """Per-primitive planes c0 + c1*x + c2*y, shape (m, k + 2, 3).
-
-    ``pv`` (m, 3) are the vertex indices of each primitive and ``coef``
-    (m, 2, 3) the planes of its screen barycentrics l1, l2 (l0 = 1 - l1 - l2).
-    Plane 0 is 1/w, plane 1 window depth (screen-linear), plane 2 + c the
-    attribute column c divided by w, so that column c at a pixel is plane
-    2 + c over plane 0 (spec 3.5.1, eq. 3.7; softpipe's tri_persp_coeff).
-    """
-    m = pv.shape[0]
-    k = attrs.shape[1]
-    planes = np.empty((m, k + 2, 3), np.float64)
-    for p in prange(m):
-        v0 = pv[p, 0]
-        v1 = pv[p, 1]
-        v2 = pv[p, 2]
-        q0 = win[v0, 3]
-        q1 = win[v1, 3]
-        q2 = win[v2, 3]
-        for j in range(k + 2):
-            if j == 0:
-                f0, f1, f2 = q0, q1, q2
-            elif j == 1:
-                f0, f1, f2 = win[v0, 2], win[v1, 2], win[v2, 2]
-            else:
-                c = j - 2
-                f0 = q0 * attrs[v0, c]
-                f1 = q1 * attrs[v1, c]
-                f2 = q2 * attrs[v2, c]
-            d1 = f1 - f0
-            d2 = f2 - f0
-            for e in range(3):
-                planes[p, j, e] = d1 * coef[p, 0, e] + d2 * coef[p, 1, e]
-            planes[p, j, 0] += f0
-    return planes
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _ev(planes, p, j, x, y):
-    return planes[p, j, 0] + planes[p, j, 1] * x + planes[p, j, 2] * y
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def depth_at(xs, ys, prim, planes, z):
-    """Window depth of every fragment (plane 1 at the pixel centre), as shade computes it."""
-    for f in prange(xs.shape[0]):
-        z[f] = _ev(planes, prim[f], 1, xs[f] + 0.5, ys[f] + 0.5)
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _quad_derivs(planes, p, v0, attrs, flat, groups, bx, by, derivs, f):
-    """derivs[f] from the quad whose bottom-left pixel centre is (bx, by)."""
-    ibl = 1.0 / _ev(planes, p, 0, bx, by)
-    ibr = 1.0 / _ev(planes, p, 0, bx + 1.0, by)
-    itl = 1.0 / _ev(planes, p, 0, bx, by + 1.0)
-    for gi in range(groups.shape[0]):
-        c0 = groups[gi]
-        cq = c0 + 3
-        if flat[cq]:
-            qbl = attrs[v0, cq]
-            qbr = qbl
-            qtl = qbl
-        else:
-            qbl = _ev(planes, p, 2 + cq, bx, by) * ibl
-            qbr = _ev(planes, p, 2 + cq, bx + 1.0, by) * ibr
-            qtl = _ev(planes, p, 2 + cq, bx, by + 1.0) * itl
-        for j in range(3):
-            c = c0 + j
-            if flat[c]:
-                vbl = attrs[v0, c]
-                vbr = vbl
-                vtl = vbl
-            else:
-                vbl = _ev(planes, p, 2 + c, bx, by) * ibl
-                vbr = _ev(planes, p, 2 + c, bx + 1.0, by) * ibr
-                vtl = _ev(planes, p, 2 + c, bx, by + 1.0) * itl
-            sbl = vbl / qbl
-            derivs[f, gi, j] = vbr / qbr - sbl
-            derivs[f, gi, 3 + j] = vtl / qtl - sbl
-
-
-_SHADE_CHUNK = 512
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def shade(xs, ys, prim, pv, planes, attrs, flat, groups, hs, z, out, derivs):
-    """Fill ``z``, ``out`` (varyings) and ``derivs`` for every fragment.
-
-    ``planes`` come from :func:`prim_planes`.  Columns with ``flat`` set take
-    vertex 0's value.  Derivatives follow softpipe (sp_tex_sample.c
-    compute_gradient_*): the projected coordinates s/q, t/q, r/q at the
-    centres of the fragment's 2x2 quad, d/dx = bottom-right - bottom-left,
-    d/dy = top-left - bottom-left (y up), whether or not those pixels are
-    covered.  Quads are aligned to even rows of softpipe's y-down frame,
-    i.e. counted from the framebuffer top ``hs``.  Fragments come in spans,
-    so a fragment whose quad and primitive equal its predecessor's copies
-    the predecessor's derivatives (chunks keep that within one thread).
-    """
-    n = xs.shape[0]
-    k = attrs.shape[1]
-    g = groups.shape[0]
-    nchunks = (n + _SHADE_CHUNK - 1) // _SHADE_CHUNK
-    for ch in prange(nchunks):
-        last_p = -1
-        last_bx = -1.0
-        last_by = -1.0
-        for f in range(ch * _SHADE_CHUNK, min(n, (ch + 1) * _SHADE_CHUNK)):
-            p = prim[f]
-            v0 = pv[p, 0]
-            px = xs[f]
-            py = ys[f]
-            cx = px + 0.5
-            cy = py + 0.5
-            inv = 1.0 / _ev(planes, p, 0, cx, cy)
-            z[f] = _ev(planes, p, 1, cx, cy)
-            for c in range(k):
-                if flat[c]:
-                    out[f, c] = attrs[v0, c]
-                else:
-                    out[f, c] = _ev(planes, p, 2 + c, cx, cy) * inv
-            if g == 0:
-                continue
-            # The quad's bottom-left pixel centre in texgl's y-up frame.
-            ysp = hs - 1 - py
-            bx = (px - (px & 1)) + 0.5
-            by = (hs - 2 - (ysp - (ysp & 1))) + 0.5
-            if p == last_p and bx == last_bx and by == last_by:
-                for gi in range(g):
-                    for j in range(6):
-                        derivs[f, gi, j] = derivs[f - 1, gi, j]
-                continue
-            _quad_derivs(planes, p, v0, attrs, flat, groups, bx, by, derivs, f)
-            last_p = p
-            last_bx = bx
-            last_by = by

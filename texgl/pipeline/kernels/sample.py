@@ -26,7 +26,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
+
+from .layout import (STORAGE_CODES8, STORAGE_FLOAT, TB_DATA, TB_LEVELS, TB_LUT, TB_NLEVELS,
+                     TB_STORAGE)
 
 # Mode codes, mirrored from texgl.pipeline.modes (kept as plain ints so the
 # kernels compile them as constants).
@@ -56,7 +59,8 @@ IP_WRAP_S = 3
 IP_WRAP_T = 4
 IP_WRAP_R = 5
 IP_ANISO = 6
-IP_COUNT = 7
+IP_SINGLE = 7
+IP_COUNT = 8
 
 FP_BORDER = 0  # 4 entries
 FP_MIN_LOD = 4
@@ -71,6 +75,7 @@ _F1 = np.float32(1.0)
 _FHALF = np.float32(0.5)
 _F2 = np.float32(2.0)
 _F4 = np.float32(4.0)
+_F255 = np.float32(255.0)
 
 # util_fast_log2 (src/util/u_math.h): exponent plus a 257-entry table of
 # log2(1 + i/256) indexed by the mantissa rounded to 8 bits.
@@ -217,82 +222,6 @@ def wrap_linear(s, size, mode):
         return i0, i1, w
 
 
-@njit(cache=True, error_model="numpy")
-def _fetch(texels, off, w, h, d, x, y, z, fp):
-    """One texel of a level, or the border colour outside it."""
-    if x < 0 or x >= w or y < 0 or y >= h or z < 0 or z >= d:
-        return fp[0], fp[1], fp[2], fp[3]
-    k = off + (z * h + y) * w + x
-    return texels[k, 0], texels[k, 1], texels[k, 2], texels[k, 3]
-
-
-@njit(cache=True, error_model="numpy")
-def _lerp(a, v0, v1):
-    return v0 + a * (v1 - v0)
-
-
-@njit(cache=True, error_model="numpy")
-def sample_level(texels, off, w, h, d, dims, s, t, r, filt, ws, wt, wr, fp):
-    """Filter one image (NEAREST or LINEAR) at (s, t, r); dims = 1, 2 or 3."""
-    if filt == NEAREST:
-        x = wrap_nearest(s, w, ws)
-        y = 0
-        z = 0
-        if dims >= 2:
-            y = wrap_nearest(t, h, wt)
-        if dims == 3:
-            z = wrap_nearest(r, d, wr)
-        return _fetch(texels, off, w, h, d, x, y, z, fp)
-    x0, x1, a = wrap_linear(s, w, ws)
-    if dims == 2 and x0 >= 0 and x1 < w:
-        y0, y1, b = wrap_linear(t, h, wt)
-        if y0 >= 0 and y1 < h:
-            # Hot path: all four texels inside the level, no border lookups.
-            k00 = off + y0 * w + x0
-            k10 = off + y0 * w + x1
-            k01 = off + y1 * w + x0
-            k11 = off + y1 * w + x1
-            c0 = _lerp(b, _lerp(a, texels[k00, 0], texels[k10, 0]),
-                       _lerp(a, texels[k01, 0], texels[k11, 0]))
-            c1 = _lerp(b, _lerp(a, texels[k00, 1], texels[k10, 1]),
-                       _lerp(a, texels[k01, 1], texels[k11, 1]))
-            c2 = _lerp(b, _lerp(a, texels[k00, 2], texels[k10, 2]),
-                       _lerp(a, texels[k01, 2], texels[k11, 2]))
-            c3 = _lerp(b, _lerp(a, texels[k00, 3], texels[k10, 3]),
-                       _lerp(a, texels[k01, 3], texels[k11, 3]))
-            return c0, c1, c2, c3
-    if dims == 1:
-        p0 = _fetch(texels, off, w, h, d, x0, 0, 0, fp)
-        p1 = _fetch(texels, off, w, h, d, x1, 0, 0, fp)
-        return (_lerp(a, p0[0], p1[0]), _lerp(a, p0[1], p1[1]),
-                _lerp(a, p0[2], p1[2]), _lerp(a, p0[3], p1[3]))
-    y0, y1, b = wrap_linear(t, h, wt)
-    z0 = 0
-    z1 = 0
-    c = _F0
-    if dims == 3:
-        z0, z1, c = wrap_linear(r, d, wr)
-    p00 = _fetch(texels, off, w, h, d, x0, y0, z0, fp)
-    p10 = _fetch(texels, off, w, h, d, x1, y0, z0, fp)
-    p01 = _fetch(texels, off, w, h, d, x0, y1, z0, fp)
-    p11 = _fetch(texels, off, w, h, d, x1, y1, z0, fp)
-    # lerp_2d: along s for both rows, then along t.
-    r0 = _lerp(b, _lerp(a, p00[0], p10[0]), _lerp(a, p01[0], p11[0]))
-    g0 = _lerp(b, _lerp(a, p00[1], p10[1]), _lerp(a, p01[1], p11[1]))
-    b0 = _lerp(b, _lerp(a, p00[2], p10[2]), _lerp(a, p01[2], p11[2]))
-    a0 = _lerp(b, _lerp(a, p00[3], p10[3]), _lerp(a, p01[3], p11[3]))
-    if dims == 2:
-        return r0, g0, b0, a0
-    q00 = _fetch(texels, off, w, h, d, x0, y0, z1, fp)
-    q10 = _fetch(texels, off, w, h, d, x1, y0, z1, fp)
-    q01 = _fetch(texels, off, w, h, d, x0, y1, z1, fp)
-    q11 = _fetch(texels, off, w, h, d, x1, y1, z1, fp)
-    r1 = _lerp(b, _lerp(a, q00[0], q10[0]), _lerp(a, q01[0], q11[0]))
-    g1 = _lerp(b, _lerp(a, q00[1], q10[1]), _lerp(a, q01[1], q11[1]))
-    b1 = _lerp(b, _lerp(a, q00[2], q10[2]), _lerp(a, q01[2], q11[2]))
-    a1 = _lerp(b, _lerp(a, q00[3], q10[3]), _lerp(a, q01[3], q11[3]))
-    return _lerp(c, r0, r1), _lerp(c, g0, g1), _lerp(c, b0, b1), _lerp(c, a0, a1)
-
 
 @njit(cache=True, error_model="numpy")
 def cube_face(rx, ry, rz):
@@ -321,15 +250,16 @@ def cube_face(rx, ry, rz):
         return face, sign * -rx * ima + _FHALF, ry * ima + _FHALF
 
 
+
 @njit(cache=True, error_model="numpy")
-def compute_lambda(target, dv, w0, h0, d0, table):
-    """Unbiased lambda from the 6 derivatives (softpipe compute_lambda_*)."""
-    dsdx = abs(dv[0])
-    dtdx = abs(dv[1])
-    drdx = abs(dv[2])
-    dsdy = abs(dv[3])
-    dtdy = abs(dv[4])
-    drdy = abs(dv[5])
+def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0, table):
+    """Unbiased lambda from the six derivatives (softpipe compute_lambda_*)."""
+    dsdx = abs(dsdx)
+    dtdx = abs(dtdx)
+    drdx = abs(drdx)
+    dsdy = abs(dsdy)
+    dtdy = abs(dtdy)
+    drdy = abs(drdy)
     if target == TEX_1D:
         rho = max(dsdx, dsdy) * np.float32(w0)
     elif target == TEX_2D:
@@ -345,26 +275,183 @@ def compute_lambda(target, dv, w0, h0, d0, table):
 
 
 @njit(cache=True, error_model="numpy")
-def _project(target, cr):
-    """Divide by q the way Mesa's lowered TXP does (multiply by 1/q)."""
-    iq = _F1 / cr[3]
-    s = cr[0] * iq
-    t = cr[1] * iq
-    r = cr[2] * iq
-    return s, t, r
+def _lerp(a, v0, v1):
+    return v0 + a * (v1 - v0)
+
+
+# --------------------------------------------------------------------------
+# Texture blobs (layout.TB_*): one uint32 array per texture version
+# --------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def level_info(blob, lvl):
+    """(texel offset, width, height, depth) of table entry ``lvl`` = face * nlevels + level."""
+    k = np.int64(blob[TB_LEVELS]) + 4 * lvl
+    return np.int64(blob[k]), np.int64(blob[k + 1]), np.int64(blob[k + 2]), np.int64(blob[k + 3])
+
+
+@njit(cache=True, inline="always")
+def _code8(word, c):
+    """Channel c of a packed RGBA8 code word: ``float32(code) / 255``, the value
+    texgl stores for 8-bit texels (texture_format.quantize), so it is exact."""
+    return np.float32((word >> np.uint32(8 * c)) & np.uint32(0xFF)) / _F255
 
 
 @njit(cache=True, error_model="numpy")
-def _ewa(texels, offsets, sizes, nlevels, face, level, s, t, r, dudx, dvdx,
-         dudy, dvdy, ws, wt, wr, fp, lut):
-    """softpipe img_filter_2d_ewa: Gaussian-weighted NEAREST texels."""
-    lvl = face * nlevels + level
-    off = offsets[lvl]
-    w = sizes[lvl, 0]
-    h = sizes[lvl, 1]
-    d = sizes[lvl, 2]
-    w0 = sizes[face * nlevels, 0]
-    h0 = sizes[face * nlevels, 1]
+def fetch_texel(blob, fblob, k, c, border):
+    """Channel ``c`` of texel ``k`` (from the data start), or of the border when k < 0."""
+    if k < 0:
+        return border[c]
+    storage = blob[TB_STORAGE]
+    data = np.int64(blob[TB_DATA])
+    if storage == STORAGE_FLOAT:
+        return fblob[data + 4 * k + c]
+    word = blob[data + k]
+    if storage == STORAGE_CODES8:
+        return _code8(word, c)
+    return fblob[np.int64(blob[TB_LUT]) + 256 * c + np.int64((word >> np.uint32(8 * c)) & np.uint32(0xFF))]
+
+
+@njit(cache=True, inline="always")
+def _index(off, w, h, d, x, y, z):
+    """Texel index of (x, y, z) in a level, or -1 (the border colour) outside it."""
+    if x < 0 or x >= w or y < 0 or y >= h or z < 0 or z >= d:
+        return np.int64(-1)
+    return off + (z * h + y) * w + x
+
+
+@njit(cache=True, error_model="numpy")
+def _gather(blob, fblob, ntaps, n, taps, vals, border):
+    """Decode the taps of fragments 0..n-1: ``vals[c, j, i]`` is channel c of
+    tap j, the border colour where the tap is -1.  One loop per storage kind
+    (kernels/layout.py STORAGE_*), so the loops carry no per-texel choice."""
+    storage = blob[TB_STORAGE]
+    data = np.int64(blob[TB_DATA])
+    lut = np.int64(blob[TB_LUT])
+    b0 = border[0]
+    b1 = border[1]
+    b2 = border[2]
+    b3 = border[3]
+    if storage == STORAGE_FLOAT:
+        for j in range(ntaps):
+            for i in range(n):
+                k = taps[j, i]
+                if k < 0:
+                    vals[0, j, i] = b0
+                    vals[1, j, i] = b1
+                    vals[2, j, i] = b2
+                    vals[3, j, i] = b3
+                else:
+                    e = data + 4 * k
+                    vals[0, j, i] = fblob[e]
+                    vals[1, j, i] = fblob[e + 1]
+                    vals[2, j, i] = fblob[e + 2]
+                    vals[3, j, i] = fblob[e + 3]
+        return
+    words = vals[0].view(np.uint32)          # the codes, decoded in place below
+    for j in range(ntaps):
+        for i in range(n):
+            k = taps[j, i]
+            words[j, i] = blob[data + k] if k >= 0 else np.uint32(0)
+    if storage == STORAGE_CODES8:
+        for j in range(ntaps):
+            for i in range(n):
+                w = words[j, i]
+                border_tap = taps[j, i] < 0
+                vals[1, j, i] = b1 if border_tap else _code8(w, 1)
+                vals[2, j, i] = b2 if border_tap else _code8(w, 2)
+                vals[3, j, i] = b3 if border_tap else _code8(w, 3)
+                vals[0, j, i] = b0 if border_tap else _code8(w, 0)
+        return
+    for j in range(ntaps):
+        for i in range(n):
+            w = words[j, i]
+            border_tap = taps[j, i] < 0
+            for c in (1, 2, 3, 0):
+                code = np.int64((w >> np.uint32(8 * c)) & np.uint32(0xFF))
+                vals[c, j, i] = border[c] if border_tap else fblob[lut + 256 * c + code]
+
+
+@njit(cache=True, error_model="numpy")
+def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
+                  n, s, t, r, lvl, taps, wgt, vals, out, o):
+    """Filter fragments 0..n-1 each at its own level (NEAREST or LINEAR).
+
+    ``s``, ``t``, ``r`` are projected coordinates, ``lvl`` the level-table
+    entry of each fragment.  Writes RGBA into ``out[:, o + i]``.  Three
+    passes: texel indices and weights (softpipe wrap_nearest_* /
+    wrap_linear_*), the taps' values (:func:`_gather`), then the filter
+    (softpipe lerp_2d order: along s, then t, then r).  ``taps`` int64
+    (8, B), ``wgt`` float32 (3, B) and ``vals`` float32 (4, 8, B) are scratch.
+    """
+    if filt == NEAREST:
+        for i in range(n):
+            off, w, h, d = level_info(blob, lvl[i])
+            x = wrap_nearest(s[i], w, ws)
+            y = 0
+            z = 0
+            if dims >= 2:
+                y = wrap_nearest(t[i], h, wt)
+            if dims == 3:
+                z = wrap_nearest(r[i], d, wr)
+            taps[0, i] = _index(off, w, h, d, x, y, z)
+        _gather(blob, fblob, 1, n, taps, vals, border)
+        for c in range(4):
+            for i in range(n):
+                out[c, o + i] = vals[c, 0, i]
+        return
+    for i in range(n):
+        off, w, h, d = level_info(blob, lvl[i])
+        x0, x1, a = wrap_linear(s[i], w, ws)
+        wgt[0, i] = a
+        y0 = 0
+        y1 = 0
+        if dims >= 2:
+            y0, y1, b = wrap_linear(t[i], h, wt)
+            wgt[1, i] = b
+        z0 = 0
+        z1 = 0
+        if dims == 3:
+            z0, z1, cc = wrap_linear(r[i], d, wr)
+            wgt[2, i] = cc
+        taps[0, i] = _index(off, w, h, d, x0, y0, z0)
+        taps[1, i] = _index(off, w, h, d, x1, y0, z0)
+        if dims >= 2:
+            taps[2, i] = _index(off, w, h, d, x0, y1, z0)
+            taps[3, i] = _index(off, w, h, d, x1, y1, z0)
+        if dims == 3:
+            taps[4, i] = _index(off, w, h, d, x0, y0, z1)
+            taps[5, i] = _index(off, w, h, d, x1, y0, z1)
+            taps[6, i] = _index(off, w, h, d, x0, y1, z1)
+            taps[7, i] = _index(off, w, h, d, x1, y1, z1)
+    ntaps = 2 if dims == 1 else (4 if dims == 2 else 8)
+    _gather(blob, fblob, ntaps, n, taps, vals, border)
+    for c in range(4):
+        v = vals[c]
+        if dims == 1:
+            for i in range(n):
+                out[c, o + i] = _lerp(wgt[0, i], v[0, i], v[1, i])
+        elif dims == 2:
+            for i in range(n):
+                a = wgt[0, i]
+                out[c, o + i] = _lerp(wgt[1, i], _lerp(a, v[0, i], v[1, i]),
+                                      _lerp(a, v[2, i], v[3, i]))
+        else:
+            for i in range(n):
+                a = wgt[0, i]
+                b = wgt[1, i]
+                v0 = _lerp(b, _lerp(a, v[0, i], v[1, i]), _lerp(a, v[2, i], v[3, i]))
+                v1 = _lerp(b, _lerp(a, v[4, i], v[5, i]), _lerp(a, v[6, i], v[7, i]))
+                out[c, o + i] = _lerp(wgt[2, i], v0, v1)
+
+
+@njit(cache=True, error_model="numpy")
+def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
+         ws, wt, border, lut):
+    """softpipe img_filter_2d_ewa: Gaussian-weighted NEAREST texels of one level."""
+    off, w, h, d = level_info(blob, face * nlevels + level)
+    _, w0, h0, _ = level_info(blob, face * nlevels)
     scaling = _F1 / np.float32(1 << level)
     ux = dudx * scaling
     vx = dvdx * scaling
@@ -406,160 +493,263 @@ def _ewa(texels, offsets, sizes, nlevels, face, level, s, t, r, dudx, dvdx,
                 weight = lut[qi]
                 ss = (np.float32(u) + _FHALF) / fw
                 tt = (np.float32(v) + _FHALF) / fh
-                x = wrap_nearest(ss, w, ws)
-                y = wrap_nearest(tt, h, wt)
-                p = _fetch(texels, off, w, h, d, x, y, 0, fp)
-                n0 += weight * p[0]
-                n1 += weight * p[1]
-                n2 += weight * p[2]
-                n3 += weight * p[3]
+                k = _index(off, w, h, d, wrap_nearest(ss, w, ws), wrap_nearest(tt, h, wt), 0)
+                n0 += weight * fetch_texel(blob, fblob, k, 0, border)
+                n1 += weight * fetch_texel(blob, fblob, k, 1, border)
+                n2 += weight * fetch_texel(blob, fblob, k, 2, border)
+                n3 += weight * fetch_texel(blob, fblob, k, 3, border)
                 den += weight
             q += dq
             dq += ddq
     if den <= _F0:
-        x = wrap_nearest(s, w, ws)
-        y = wrap_nearest(t, h, wt)
-        return _fetch(texels, off, w, h, d, x, y, 0, fp)
+        k = _index(off, w, h, d, wrap_nearest(s, w, ws), wrap_nearest(t, h, wt), 0)
+        return (fetch_texel(blob, fblob, k, 0, border), fetch_texel(blob, fblob, k, 1, border),
+                fetch_texel(blob, fblob, k, 2, border), fetch_texel(blob, fblob, k, 3, border))
     return n0 / den, n1 / den, n2 / den, n3 / den
 
 
 @njit(cache=True, error_model="numpy")
-def _sample_one(texels, offsets, sizes, nlevels, table, lut, target, minf, magf,
-                ws, wt, wr, aniso, fp, s, t, r, dv, out, i):
-    dims = 3 if target == TEX_3D else (1 if target == TEX_1D else 2)
-    # Lambda from the raw derivatives; for cube maps those of the direction,
-    # before face selection (softpipe compute_lambda_cube).
-    lam = compute_lambda(target, dv, sizes[0, 0], sizes[0, 1], sizes[0, 2], table)
-    face = 0
-    if target == TEX_CUBE:
-        face, s, t = cube_face(s, t, r)
-    base = face * nlevels
+def _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
+               fmax_aniso, s, t, dv, i, out, table, lut):
+    """softpipe mip_filter_linear_aniso for fragment ``i``: lambda from the minor
+    axis, the eccentricity limited to max_anisotropy^2, no mag/min switch."""
+    _, w0i, h0i, _ = level_info(blob, 0)
+    w0 = np.float32(w0i)
+    h0 = np.float32(h0i)
+    dudx = dv[0, i] * w0
+    dvdx = dv[1, i] * h0
+    dudy = dv[3, i] * w0
+    dvdy = dv[4, i] * h0
+    px2 = dudx * dudx + dvdx * dvdx
+    py2 = dudy * dudy + dvdy * dvdy
+    pmax2 = max(px2, py2)
+    pmin2 = min(px2, py2)
+    max_ecc = fmax_aniso * fmax_aniso
+    if pmax2 / pmin2 > max_ecc:
+        pmin2 = pmax2 / max_ecc
+    lod = _FHALF * fast_log2(pmin2, table) + fbias
+    lod = min(max(lod, fmin_lod), fmax_lod)
+    level0 = int(lod)
     last = nlevels - 1
-    min_lod = fp[FP_MIN_LOD]
-    max_lod = fp[FP_MAX_LOD]
-    if aniso and target == TEX_2D:
-        # softpipe mip_filter_linear_aniso: lambda from the minor axis, the
-        # eccentricity limited to max_anisotropy^2, no mag/min switch.
-        w0 = np.float32(sizes[0, 0])
-        h0 = np.float32(sizes[0, 1])
-        dudx = dv[0] * w0
-        dvdx = dv[1] * h0
-        dudy = dv[3] * w0
-        dvdy = dv[4] * h0
-        px2 = dudx * dudx + dvdx * dvdx
-        py2 = dudy * dudy + dvdy * dvdy
-        pmax2 = max(px2, py2)
-        pmin2 = min(px2, py2)
-        max_ecc = fp[FP_MAX_ANISO] * fp[FP_MAX_ANISO]
-        if pmax2 / pmin2 > max_ecc:
-            pmin2 = pmax2 / max_ecc
-        lod = _FHALF * fast_log2(pmin2, table) + fp[FP_BIAS]
-        lod = min(max(lod, min_lod), max_lod)
-        level0 = int(lod)
-        if level0 >= last:
-            p = sample_level(texels, offsets[base + last], sizes[base + last, 0],
-                             sizes[base + last, 1], sizes[base + last, 2], dims,
-                             s, t, r, NEAREST, ws, wt, wr, fp)
-        else:
-            p = _ewa(texels, offsets, sizes, nlevels, face, level0, s, t, r,
-                     dudx, dvdx, dudy, dvdy, ws, wt, wr, fp, lut)
-        out[i, 0] = p[0]
-        out[i, 1] = p[1]
-        out[i, 2] = p[2]
-        out[i, 3] = p[3]
+    if level0 >= last:
+        off, w, h, d = level_info(blob, last)
+        k = _index(off, w, h, d, wrap_nearest(s, w, ws), wrap_nearest(t, h, wt), 0)
+        for c in range(4):
+            out[c, i] = fetch_texel(blob, fblob, k, c, border)
         return
-    lod = min(max(lam + fp[FP_BIAS], min_lod), max_lod)
-    if lod <= fp[FP_SWITCH]:
-        # Magnification: the base level with the MAG filter.
-        p = sample_level(texels, offsets[base], sizes[base, 0], sizes[base, 1],
-                         sizes[base, 2], dims, s, t, r, magf, ws, wt, wr, fp)
-    elif minf == NEAREST or minf == LINEAR:
-        p = sample_level(texels, offsets[base], sizes[base, 0], sizes[base, 1],
-                         sizes[base, 2], dims, s, t, r, minf, ws, wt, wr, fp)
+    p = _ewa(blob, fblob, nlevels, 0, level0, s, t, dudx, dvdx, dudy, dvdy,
+             ws, wt, border, lut)
+    out[0, i] = p[0]
+    out[1, i] = p[1]
+    out[2, i] = p[2]
+    out[3, i] = p[3]
+
+
+# Scratch rows of sample_unit's float32 (SF_ROWS, B) and int64 (SI_ROWS, B) buffers.
+SF_S = 0
+SF_T = 1
+SF_R = 2
+SF_BLEND = 3
+SF_S2 = 4          # compacted copies for a subset pass
+SF_T2 = 5
+SF_R2 = 6
+SF_WGT = 7         # 3 rows of filter weights
+SF_P1 = 10         # 4 rows: the second level's colour
+SF_ROWS = 14
+SI_LVL0 = 0
+SI_LVL1 = 1
+SI_FILT = 2
+SI_FACE = 3
+SI_SUB = 4         # subset: fragment numbers
+SI_LVL2 = 5        # subset: levels
+SI_TAPS = 6        # 8 rows of tap indices
+SI_ROWS = 14
+
+
+@njit(cache=True, error_model="numpy")
+def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
+                 cls, s, t, r, out, sf, si, vals):
+    """Sample the fragments whose class ``cls[i] == want`` at level ``sel_lvl[i]``,
+    writing their colours into ``out[:, i]`` (compacted, sampled, scattered back)."""
+    k = 0
+    for i in range(m):
+        if cls[i] == want:
+            si[SI_SUB, k] = i
+            sf[SF_S2, k] = s[i]
+            sf[SF_T2, k] = t[i]
+            sf[SF_R2, k] = r[i]
+            si[SI_LVL2, k] = sel_lvl[i]
+            k += 1
+    if k == 0:
+        return
+    p = sf[SF_P1:SF_P1 + 4]
+    sample_levels(blob, fblob, dims, filt, ws, wt, wr, border, k,
+                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + 8],
+                  sf[SF_WGT:SF_WGT + 3], vals, p, 0)
+    for j in range(k):
+        i = si[SI_SUB, j]
+        for c in range(4):
+            out[c, i] = p[c, j]
+
+
+@njit(cache=True, error_model="numpy")
+def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
+                fmin_lod, fmax_lod, fbias, fswitch, fmax_aniso,
+                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals, table, lut):
+    """Filter a texture at fragments 0..m-1 (spec 3.8.6-3.8.9, softpipe's rules).
+
+    ``s_in``..``q_in`` are the interpolated (s, t, r, q) (float32 (B,)), ``dv``
+    float32 (6, B) the derivatives d(s/q)/dx, d(t/q)/dx, d(r/q)/dx, d(s/q)/dy,
+    d(t/q)/dy, d(r/q)/dy (only read when a level of detail is needed).
+    Writes RGBA into ``out`` float32 (4, B).  ``sf``, ``si`` and ``vals``
+    (float32 (4, 8, B)) are scratch.
+
+    Steps: divide by q (as Mesa's lowered TXP: multiply by 1/q); pick the cube
+    face; choose per fragment the level(s) and the image filter from lambda
+    (mip_filter_none / _nearest / _linear; lod <= c magnifies); filter each
+    level; blend two levels by frac(lod).  Anisotropic filtering takes
+    softpipe's EWA path fragment by fragment.
+    """
+    fblob = blob.view(np.float32)
+    nlevels = np.int64(blob[TB_NLEVELS])
+    dims = 3 if target == TEX_3D else (1 if target == TEX_1D else 2)
+    s = sf[SF_S]
+    t = sf[SF_T]
+    r = sf[SF_R]
+    for i in range(m):
+        iq = _F1 / q_in[i]
+        s[i] = s_in[i] * iq
+        t[i] = t_in[i] * iq
+        r[i] = r_in[i] * iq
+    lvl0 = si[SI_LVL0]
+    if target == TEX_CUBE:
+        for i in range(m):
+            f, cs, ct = cube_face(s[i], t[i], r[i])
+            s[i] = cs
+            t[i] = ct
+            lvl0[i] = f * nlevels
     else:
-        imgf = NEAREST
-        if minf == LINEAR_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_LINEAR:
-            imgf = LINEAR
-        if minf == NEAREST_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_NEAREST:
+        for i in range(m):
+            lvl0[i] = 0
+    if single:
+        sample_levels(blob, fblob, dims, magf, ws, wt, wr, border, m, s, t, r,
+                      lvl0, si[SI_TAPS:SI_TAPS + 8], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
+        return
+    if aniso and target == TEX_2D:
+        for i in range(m):
+            _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod,
+                       fbias, fmax_aniso, s[i], t[i], dv, i, out, table, lut)
+        return
+    # Level of detail per fragment; equal derivatives (a 2x2 quad) reuse lambda.
+    _, w0, h0, d0 = level_info(blob, 0)
+    lvl1 = si[SI_LVL1]
+    filt = si[SI_FILT]
+    blend = sf[SF_BLEND]
+    last = nlevels - 1
+    imgf = NEAREST
+    if minf == LINEAR or minf == LINEAR_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_LINEAR:
+        imgf = LINEAR
+    lam = _F0
+    n_nearest = 0
+    n_two = 0
+    for i in range(m):
+        if (i == 0 or dv[0, i] != dv[0, i - 1] or dv[1, i] != dv[1, i - 1]
+                or dv[2, i] != dv[2, i - 1] or dv[3, i] != dv[3, i - 1]
+                or dv[4, i] != dv[4, i - 1] or dv[5, i] != dv[5, i - 1]):
+            lam = compute_lambda(target, dv[0, i], dv[1, i], dv[2, i], dv[3, i], dv[4, i],
+                                 dv[5, i], w0, h0, d0, table)
+        lod = min(max(lam + fbias, fmin_lod), fmax_lod)
+        lvl1[i] = -1
+        if lod <= fswitch:
+            filt[i] = magf                       # magnification: base level, MAG filter
+        elif minf == NEAREST or minf == LINEAR:
+            filt[i] = minf
+        elif minf == NEAREST_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_NEAREST:
             # Mesa rounds ties up: (int)(lod + 0.5), capped at the last level.
-            lv = min(int(lod + _FHALF), last)
-            k = base + lv
-            p = sample_level(texels, offsets[k], sizes[k, 0], sizes[k, 1],
-                             sizes[k, 2], dims, s, t, r, imgf, ws, wt, wr, fp)
+            lvl0[i] += min(int(lod + _FHALF), last)
+            filt[i] = imgf
         else:
             level0 = int(lod)
+            filt[i] = imgf
             if level0 >= last:
-                k = base + last
-                p = sample_level(texels, offsets[k], sizes[k, 0], sizes[k, 1],
-                                 sizes[k, 2], dims, s, t, r, imgf, ws, wt, wr, fp)
+                lvl0[i] += last
             else:
-                blend = _frac(lod)
-                k = base + level0
-                p0 = sample_level(texels, offsets[k], sizes[k, 0], sizes[k, 1],
-                                  sizes[k, 2], dims, s, t, r, imgf, ws, wt, wr, fp)
-                k += 1
-                p1 = sample_level(texels, offsets[k], sizes[k, 0], sizes[k, 1],
-                                  sizes[k, 2], dims, s, t, r, imgf, ws, wt, wr, fp)
-                p = (_lerp(blend, p0[0], p1[0]), _lerp(blend, p0[1], p1[1]),
-                     _lerp(blend, p0[2], p1[2]), _lerp(blend, p0[3], p1[3]))
-    out[i, 0] = p[0]
-    out[i, 1] = p[1]
-    out[i, 2] = p[2]
-    out[i, 3] = p[3]
+                lvl0[i] += level0
+                lvl1[i] = lvl0[i] + 1
+                blend[i] = _frac(lod)
+                n_two += 1
+        if filt[i] == NEAREST:
+            n_nearest += 1
+    if n_nearest == 0 or n_nearest == m:
+        f = NEAREST if n_nearest == m else LINEAR
+        sample_levels(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
+                      lvl0, si[SI_TAPS:SI_TAPS + 8], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
+    else:
+        for f in (NEAREST, LINEAR):
+            _subset_pass(blob, fblob, dims, f, ws, wt, wr, border, m, lvl0, f,
+                         filt, s, t, r, out, sf, si, vals)
+    if n_two == 0:
+        return
+    # The second level of *_MIPMAP_LINEAR, then lerp(frac(lod), level0, level1).
+    k = 0
+    for i in range(m):
+        if lvl1[i] >= 0:
+            si[SI_SUB, k] = i
+            sf[SF_S2, k] = s[i]
+            sf[SF_T2, k] = t[i]
+            sf[SF_R2, k] = r[i]
+            si[SI_LVL2, k] = lvl1[i]
+            k += 1
+    p = sf[SF_P1:SF_P1 + 4]
+    sample_levels(blob, fblob, dims, imgf, ws, wt, wr, border, k,
+                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + 8],
+                  sf[SF_WGT:SF_WGT + 3], vals, p, 0)
+    for j in range(k):
+        i = si[SI_SUB, j]
+        b = blend[i]
+        for c in range(4):
+            out[c, i] = _lerp(b, out[c, i], p[c, j])
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
-def sample_general(texels, offsets, sizes, nlevels, table, lut, coords, derivs,
-                   ip, fp, out):
-    """Full sampler: lambda, mag/min switch, mip filter, optional EWA.
+BATCH = 128
 
-    Parameters are laid out as IP_* / FP_* above.  ``offsets`` (F*L,) and
-    ``sizes`` (F*L, 3) index level l of face f at f * nlevels + l.
+
+@njit(cache=True, error_model="numpy")
+def sample_stream(blob, ip, fp, coords, derivs, out, table, lut):
+    """Sample a fragment stream in batches (texture_sample.sample_texture's kernel).
+
+    ``ip`` int64 (IP_COUNT,) and ``fp`` float32 (FP_COUNT,) describe the
+    sampler, ``coords`` float32 (n, 4), ``derivs`` float32 (n, 6), ``out``
+    float32 (n, 4).
     """
     n = coords.shape[0]
-    target = ip[IP_TARGET]
-    minf = ip[IP_MIN_FILTER]
-    magf = ip[IP_MAG_FILTER]
-    ws = ip[IP_WRAP_S]
-    wt = ip[IP_WRAP_T]
-    wr = ip[IP_WRAP_R]
-    aniso = ip[IP_ANISO] != 0
-    for i in prange(n):
-        s, t, r = _project(target, coords[i])
-        _sample_one(texels, offsets, sizes, nlevels, table, lut, target, minf,
-                    magf, ws, wt, wr, aniso, fp, s, t, r, derivs[i], out, i)
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def sample_single_filter(texels, offsets, sizes, nlevels, coords, ip, fp, filt,
-                         out):
-    """Fast path: one image filter on the base level, no lambda needed.
-
-    Valid when the result cannot depend on the level of detail: the MIN and
-    MAG image filters agree and only the base level can be chosen.
-    """
-    n = coords.shape[0]
-    target = ip[IP_TARGET]
-    ws = ip[IP_WRAP_S]
-    wt = ip[IP_WRAP_T]
-    wr = ip[IP_WRAP_R]
-    dims = 3 if target == TEX_3D else (1 if target == TEX_1D else 2)
-    for i in prange(n):
-        s, t, r = _project(target, coords[i])
-        face = 0
-        if target == TEX_CUBE:
-            face, s, t = cube_face(s, t, r)
-        k = face * nlevels
-        p = sample_level(texels, offsets[k], sizes[k, 0], sizes[k, 1], sizes[k, 2],
-                         dims, s, t, r, filt, ws, wt, wr, fp)
-        out[i, 0] = p[0]
-        out[i, 1] = p[1]
-        out[i, 2] = p[2]
-        out[i, 3] = p[3]
+    q = np.empty((4, BATCH), np.float32)
+    dv = np.zeros((6, BATCH), np.float32)
+    res = np.empty((4, BATCH), np.float32)
+    sf = np.empty((SF_ROWS, BATCH), np.float32)
+    si = np.empty((SI_ROWS, BATCH), np.int64)
+    vals = np.empty((4, 8, BATCH), np.float32)
+    border = fp[FP_BORDER:FP_BORDER + 4]
+    for b0 in range(0, n, BATCH):
+        m = min(BATCH, n - b0)
+        for i in range(m):
+            for c in range(4):
+                q[c, i] = coords[b0 + i, c]
+            if derivs.shape[0] == n:
+                for c in range(6):
+                    dv[c, i] = derivs[b0 + i, c]
+        sample_unit(blob, ip[IP_TARGET], ip[IP_MIN_FILTER], ip[IP_MAG_FILTER], ip[IP_WRAP_S],
+                    ip[IP_WRAP_T], ip[IP_WRAP_R], ip[IP_ANISO] != 0, ip[IP_SINGLE] != 0, border,
+                    fp[FP_MIN_LOD], fp[FP_MAX_LOD], fp[FP_BIAS], fp[FP_SWITCH], fp[FP_MAX_ANISO],
+                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals, table, lut)
+        for i in range(m):
+            for c in range(4):
+                out[b0 + i, c] = res[c, i]
 
 
 @njit(cache=True, error_model="numpy")
 def lambda_kernel(target, derivs, w0, h0, d0, table, out):
     """Unbiased lambda for each fragment (exposed for tests and debugging)."""
     for i in range(derivs.shape[0]):
-        out[i] = compute_lambda(target, derivs[i], w0, h0, d0, table)
+        out[i] = compute_lambda(target, derivs[i, 0], derivs[i, 1], derivs[i, 2], derivs[i, 3],
+                                derivs[i, 4], derivs[i, 5], w0, h0, d0, table)
