@@ -73,6 +73,11 @@ def _no_mesa(reason: str):
 def _cache_key() -> str:
     h = hashlib.sha256()
     files = sorted((ROOT / "texgl" / "scenes").glob("*.py"))
+    # Scenes take texture data from these (texgl.procedural, texgl.bump):
+    # a change there changes what Mesa is given.
+    for pkg in ("procedural", "bump"):
+        files += sorted((ROOT / "texgl" / pkg).glob("*.py"))
+    files.append(ROOT / "texgl" / "pipeline" / "kernels" / "noise.py")
     files.append(Path(__file__).with_name("mesa_render.py"))
     for f in files:
         h.update(f.name.encode())
