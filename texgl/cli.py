@@ -6,6 +6,7 @@
     texgl render SCENE -o out.png     render one registry scene on texgl
     texgl gallery OUT/ [SCENE ...]    PNGs + index.html of the gallery scenes
     texgl run prog.py [args ...]      run a legacy PyOpenGL program on texgl
+    texgl cache --info | --clear      show or empty texgl's cache directory
 
 ``texgl run`` redirects ``import OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU`` and
 ``OpenGL.GLUT`` to texgl's modules with a meta-path finder, then runs the file
@@ -222,6 +223,31 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _human(n: int) -> str:
+    for unit in ("B", "KiB", "MiB", "GiB"):
+        if n < 1024 or unit == "GiB":
+            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.1f} {unit}"
+        n /= 1024
+    return str(n)
+
+
+def _cmd_cache(args) -> int:
+    from . import _cache
+    if args.clear:
+        files, size = _cache.clear()
+        print(f"removed {files} file(s), {_human(size)}, from {_cache.cache_dir()}")
+        return 0
+    i = _cache.info()
+    print(f"cache directory: {i['dir']} ({i['source']}; set TEXGL_CACHE_DIR to move it)")
+    print(f"  {i['files']} file(s), {_human(i['bytes'])}")
+    print(f"compiled kernels of this texgl: {i['numba_dir']} ({i['kernel_files']} file(s); "
+          f"{i['trees']} kernel tree(s) kept)")
+    if i["stray"]:
+        print(f"{len(i['stray'])} stray Numba cache file(s) inside the package "
+              f"(texgl cache --clear removes them), e.g. {i['stray'][0]}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="texgl", description="texgl: OpenGL 1.x fixed function on the CPU")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -242,6 +268,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("program")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_run)
+    p = sub.add_parser("cache", help="show (--info, the default) or empty (--clear) texgl's cache")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--info", action="store_true", help="where the cache is and what it holds")
+    g.add_argument("--clear", action="store_true", help="delete the cache (kernels recompile)")
+    p.set_defaults(func=_cmd_cache)
     return ap
 
 
