@@ -10,3 +10,5 @@ if str(ROOT) not in sys.path:
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "mesa: compares texgl with Mesa softpipe/llvmpipe (OSMesa)")
+    config.addinivalue_line("markers", "install: installs texgl into a fresh venv (tests/install)")
+    config.addinivalue_line("markers", "fuzz: property-based fuzzing of every entry point (tests/fuzz)")
