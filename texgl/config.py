@@ -14,7 +14,43 @@ GL1_LAMBDA_SWITCH : bool
     is read when a texture's sampler is built at draw time
     (:meth:`texgl.state.texture.TextureObject.sampler_params`), so it may be
     changed between frames.
+MAX_ALLOCATION : int
+    The memory budget, in bytes, of one call.  Every entry point whose
+    arguments size an allocation (texture images, glReadPixels,
+    glBufferData, draw counts, glGen* counts, glBitmap, GLU tessellations,
+    evaluator meshes, GLUT shapes, contexts) estimates what the call needs
+    *before* allocating and, when that is more, reports GL_OUT_OF_MEMORY
+    (GLU: GLU_OUT_OF_MEMORY) and changes nothing.  Proxy textures answer
+    with the same rule.  Default: a quarter of the physical memory (and at
+    most half of the address-space limit, ``RLIMIT_AS``, when one is set).
+    Read at every call, so it may be changed at any time.
+MAX_IMAGE_PIXELS : int
+    The largest image (width x height) :func:`texgl.imagefile.read_image`
+    decodes; larger files (decompression bombs included) are rejected with
+    a ValueError before any pixel is decoded.  Default 2**27 (16384 x 8192);
+    Pillow's own limit (twice ``PIL.Image.MAX_IMAGE_PIXELS``) applies too.
 """
+
+import os
+
+
+def _default_allocation() -> int:
+    try:
+        phys = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):      # pragma: no cover - not POSIX
+        phys = 8 << 30
+    budget = max(phys // 4, 256 << 20)
+    try:
+        import resource
+        soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+        if soft not in (resource.RLIM_INFINITY, -1) and soft > 0:
+            budget = min(budget, soft // 2)
+    except (ImportError, ValueError, OSError):          # pragma: no cover
+        pass
+    return int(budget)
+
 
 ERROR_CHECKING = True
 GL1_LAMBDA_SWITCH = False
+MAX_ALLOCATION = _default_allocation()
+MAX_IMAGE_PIXELS = 1 << 27

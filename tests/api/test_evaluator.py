@@ -28,7 +28,12 @@ def prims(ctx, monkeypatch):
     def capture(_ctx, mode, positions, records):
         out.append((Primitive(mode), positions.copy(), records.copy()))
 
+    def capture_segments(_ctx, segments):     # glEvalMesh2 draws its strips as segments
+        for mode, positions, records in segments:
+            capture(_ctx, mode, positions, records)
+
     monkeypatch.setattr(state_draw, "draw", capture)
+    monkeypatch.setattr(state_draw, "draw_segments", capture_segments)
     return out
 
 

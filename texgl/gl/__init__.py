@@ -37,4 +37,16 @@ def _install_display_lists() -> None:
         install(importlib.import_module(f"{__name__}.{area}"))
 
 
+def _install_guards() -> None:
+    """Wrap every entry point in the guard (texgl.gl._guard): no raw Python error escapes.
+
+    Done after the display-list wrappers, so the guard is the outermost layer
+    and also covers recording.
+    """
+    from ._guard import install
+    for area in _AREAS:
+        install(importlib.import_module(f"{__name__}.{area}"))
+
+
 _install_display_lists()
+_install_guards()

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..pipeline.modes import Primitive
 from ..pipeline.vertex import VertexRecord
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._get_registry import getters
@@ -70,9 +71,10 @@ def _pointer(op, name, size, type_, stride, pointer):
     if not C.outside_begin_end(op, args):
         return
     sizes, types, _ = _SPECS[name]
-    if int(type_) not in types:
+    if V.integer(op, "type", type_) not in types:
         return C.invalid_enum(op, *args)
-    if int(size) not in sizes or int(stride) < 0:     # spec 2.8: INVALID_VALUE
+    size, stride = V.integer(op, "size", size), V.integer(op, "stride", stride)
+    if size not in sizes or not 0 <= stride <= V.GLSIZEI_MAX:     # spec 2.8: INVALID_VALUE
         return C.invalid_value(op, *args)
     st = C.current().state
     arr = st.arrays.texcoord[st.arrays.client_active_texture] if name == "texcoord" else getattr(st.arrays, name)
@@ -207,13 +209,34 @@ def gather(st, indices: np.ndarray):
     return positions, records
 
 
+def _primitive(op, args, mode):
+    try:
+        return Primitive(V.integer(op, "mode", mode))
+    except ValueError:
+        C.invalid_enum(op, *args)
+        return None
+
+
+def _enabled_rows(st):
+    """Rows of the shortest enabled array, or None when no vertex array is enabled."""
+    if not st.arrays.vertex.enabled or _array_data(st.arrays.vertex) is None:
+        return None
+    arrays = st.arrays
+    rows = None
+    for arr in [arrays.vertex, arrays.color, arrays.secondary_color, arrays.normal,
+                arrays.fog_coord, *arrays.texcoord]:
+        data = _array_data(arr) if arr.enabled else None
+        if data is not None:
+            rows = data.shape[0] if rows is None else min(rows, data.shape[0])
+    return rows
+
+
 def _draw(op, args, mode, indices):
     ctx = C.current()
     st = ctx.state
-    try:
-        prim = Primitive(int(mode))
-    except ValueError:
-        return C.invalid_enum(op, *args)
+    prim = _primitive(op, args, mode)
+    if prim is None:
+        return
     if not st.arrays.vertex.enabled or _array_data(st.arrays.vertex) is None:
         return  # spec 2.8: nothing is drawn without the vertex array
     got = gather(st, indices)
@@ -224,12 +247,36 @@ def _draw(op, args, mode, indices):
 
 
 def glDrawArrays(mode, first, count):
+    """Draw elements first .. first + count - 1 of the enabled arrays (spec 2.8).
+
+    Checked before anything is allocated: INVALID_VALUE for a negative first
+    or count (or one beyond GLint/GLsizei), INVALID_ENUM for the mode;
+    without an enabled vertex array nothing is drawn; elements past the end
+    of an enabled array are INVALID_OPERATION; OUT_OF_MEMORY when count
+    vertices do not fit texgl.config.MAX_ALLOCATION.
+    """
+    op = "glDrawArrays"
     args = (mode, first, count)
-    if not C.outside_begin_end("glDrawArrays", args):
+    if not C.outside_begin_end(op, args):
         return
-    if int(first) < 0 or int(count) < 0:
-        return C.invalid_value("glDrawArrays", *args)
-    _draw("glDrawArrays", args, mode, np.arange(int(first), int(first) + int(count)))
+    f = V.integer(op, "first", first)
+    n = V.sizei(op, args, count, "count")
+    if n is None:
+        return
+    if not 0 <= f <= V.GLINT_MAX:
+        return C.invalid_value(op, *args, hint="first must be in 0 .. 2**31 - 1")
+    if _primitive(op, args, mode) is None:
+        return
+    st = C.current().state
+    rows = _enabled_rows(st)
+    if rows is None or n == 0:
+        return                    # spec 2.8: nothing is drawn without the vertex array
+    if f + n > rows:
+        return C.invalid_operation(op, *args, hint=(
+            f"elements {f} .. {f + n - 1} go beyond the {rows} of the enabled arrays"))
+    if not V.fits(op, args, n * V.VERTEX_BYTES, f"drawing {n} vertices"):
+        return
+    _draw(op, args, mode, np.arange(f, f + n))
 
 
 def _indices(data, dtype, count):
@@ -241,13 +288,25 @@ def _indices(data, dtype, count):
 
 
 def glDrawElements(mode, count, type, indices):
+    """Draw the enabled arrays' elements listed in ``indices`` (spec 2.8).
+
+    The count is checked (GLsizei range, memory budget) before any index is read.
+    """
+    op = "glDrawElements"
     args = (mode, count, type, indices)
-    if not C.outside_begin_end("glDrawElements", args):
+    if not C.outside_begin_end(op, args):
         return
-    if int(type) not in _INDEX_DTYPES:
-        return C.invalid_enum("glDrawElements", *args)
-    if int(count) < 0:
-        return C.invalid_value("glDrawElements", *args)
+    if V.integer(op, "type", type) not in _INDEX_DTYPES:
+        return C.invalid_enum(op, *args)
+    n = V.sizei(op, args, count, "count")
+    if n is None:
+        return
+    if _primitive(op, args, mode) is None:
+        return
+    if _enabled_rows(C.current().state) is not None and not V.fits(
+            op, args, n * V.VERTEX_BYTES, f"drawing {n} vertices"):
+        return
+    count = n
     buffer = C.current().state.buffers.element_array_buffer
     if buffer is not None:
         # spec 2.9: indices is a byte offset into the ELEMENT_ARRAY_BUFFER.
@@ -263,7 +322,8 @@ def glDrawElements(mode, count, type, indices):
 
 
 def glDrawRangeElements(mode, start, end, count, type, indices):
-    if int(end) < int(start):
+    op = "glDrawRangeElements"
+    if V.integer(op, "end", end) < V.integer(op, "start", start):
         return C.invalid_value("glDrawRangeElements", mode, start, end, count, type, indices)
     glDrawElements(mode, count, type, indices)
 
@@ -271,7 +331,10 @@ def glDrawRangeElements(mode, start, end, count, type, indices):
 def glArrayElement(i):
     """Inside glBegin/glEnd: one vertex taken from the enabled arrays (spec 2.8)."""
     st = C.current().state
-    got = gather(st, np.array([int(i)]))
+    k = V.integer("glArrayElement", "i", i)
+    if not 0 <= k <= V.GLINT_MAX:
+        return C.invalid_operation("glArrayElement", i, hint="no such array element")
+    got = gather(st, np.array([k]))
     if got is None:
         return C.invalid_operation("glArrayElement", i)
     positions, records = got
@@ -338,10 +401,10 @@ def glInterleavedArrays(format, stride, pointer):
     args = (format, stride, pointer)
     if not C.outside_begin_end("glInterleavedArrays", args):
         return
-    layout = _INTERLEAVED.get(int(format))
+    layout = _INTERLEAVED.get(V.integer("glInterleavedArrays", "format", format))
     if layout is None:
         return C.invalid_enum("glInterleavedArrays", *args)
-    if int(stride) < 0:
+    if not 0 <= V.integer("glInterleavedArrays", "stride", stride) <= V.GLSIZEI_MAX:
         return C.invalid_value("glInterleavedArrays", *args)
     tsize, color, normal, vsize = layout
     csize = 0 if color is None else (4 if color[1] == _UB else 4 * color[0])

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..state.gl_state import BufferObject
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._arrays import pixel_bytes
@@ -30,26 +31,43 @@ def _buffers():
 
 
 def glGenBuffers(n):
-    """New buffer names (np.uint32 for one, an array for several, as PyOpenGL)."""
-    if not C.outside_begin_end("glGenBuffers", (n,)):
+    """New buffer names (np.uint32 for one, an array for several, as PyOpenGL).
+
+    Names are handed out above the largest one used (like Mesa); only that
+    mark is kept, so any count costs O(1) state.  INVALID_VALUE for a
+    negative count or one beyond GLsizei; OUT_OF_MEMORY when the names would
+    pass 2**32 - 1 or the array of names does not fit the memory budget.
+    """
+    op = "glGenBuffers"
+    if not C.outside_begin_end(op, (n,)):
         return None
-    if int(n) < 0:
-        return C.invalid_value("glGenBuffers", n)
+    count = V.sizei(op, (n,), n, "n")
+    if count is None or not V.fits(op, (n,), count * 8, f"{count} buffer names"):
+        return None
     bs = _buffers()
-    names = np.arange(bs.next_name, bs.next_name + int(n), dtype=np.uint32)
-    bs.next_name += int(n)
-    for name in names:
-        bs.objects[int(name)] = None          # reserved; the object appears at first bind
-    return names[0] if int(n) == 1 else names
+    if bs.next_name + count - 1 > V.GLUINT_MAX:
+        return C.out_of_memory(op, n, hint=f"fewer than {count} unused buffer names are left")
+    names = np.arange(bs.next_name, bs.next_name + count, dtype=np.uint32)
+    bs.next_name += count                 # reserved; the object appears at first bind
+    return names[0] if count == 1 else names
 
 
 def glDeleteBuffers(n, buffers=None):
     """Delete buffer objects; bindings to them revert to 0 (spec 2.9)."""
-    names = np.atleast_1d(np.asarray(n if buffers is None else buffers)).astype(np.int64)
-    if buffers is not None:
-        names = names[: int(n)]
-    if not C.outside_begin_end("glDeleteBuffers", (n, buffers)):
+    op = "glDeleteBuffers"
+    if not C.outside_begin_end(op, (n, buffers)):
         return
+    if buffers is not None:
+        count = V.sizei(op, (n, buffers), n, "n")
+        if count is None:
+            return
+    names = np.atleast_1d(np.asarray(n if buffers is None else buffers))
+    if names.dtype.kind not in "biu":
+        names = np.array([V.integer(op, "buffers", v) for v in names.reshape(-1).tolist()],
+                         np.int64)
+    names = names.reshape(-1).astype(np.int64)
+    if buffers is not None:
+        names = names[:count]
     st = C.current().state
     bs = st.buffers
     for name in names.tolist():
@@ -79,7 +97,9 @@ def glBindBuffer(target, buffer):
     if attr is None:
         return C.invalid_enum("glBindBuffer", target, buffer)
     bs = _buffers()
-    name = int(buffer)
+    name = V.integer("glBindBuffer", "buffer", buffer)
+    if not 0 <= name <= V.GLUINT_MAX:
+        return C.invalid_value("glBindBuffer", target, buffer, hint="buffer names are GLuint")
     if name == 0:
         setattr(bs, attr, None)
         return
@@ -109,12 +129,14 @@ def glBufferData(target, size, data, usage):
         return
     if int(target) in _TARGETS and int(usage) not in _USAGES:
         return C.invalid_enum("glBufferData", *args)
-    if int(size) < 0:
-        return C.invalid_value("glBufferData", *args)
+    n = V.integer("glBufferData", "size", size, "an integer (GLsizeiptr)")
+    if n < 0 or n > V.GLSIZEIPTR_MAX:
+        return C.invalid_value("glBufferData", *args, hint="size outside 0 .. 2**63 - 1")
     obj = _bound("glBufferData", target, args)
     if obj is None:
         return
-    n = int(size)
+    if not V.fits("glBufferData", args, n, f"a {n}-byte buffer"):
+        return
     if data is None:
         store = np.zeros(n, np.uint8)
     else:

@@ -41,6 +41,8 @@ from ..pipeline import evaluate as E
 from ..pipeline.modes import Primitive
 from ..pipeline.vertex import VertexRecord
 from ..state.evaluator import ATTRIBUTES, MAX_EVAL_ORDER
+from ..errors import ArgumentValueError
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._get_registry import getters
@@ -73,8 +75,18 @@ def _flat(points) -> np.ndarray:
 
 def _gather(flat: np.ndarray, index: np.ndarray, op: str) -> np.ndarray:
     if flat.size and index.size and index.max() >= flat.size:
-        raise ValueError(f"{op}: the control-point array is too short for its orders and strides")
+        raise ArgumentValueError(op, "points", None, message=(
+            f"{op}: argument 'points' is too short for its orders and strides "
+            f"({flat.size} values, {int(index.max()) + 1} needed)"))
     return flat[index] if flat.size else np.zeros(index.shape)
+
+
+def _check_extent(op, flat, last_index):
+    """The control points must reach index ``last_index`` (checked before indexing)."""
+    if flat.size and last_index >= flat.size:
+        raise ArgumentValueError(op, "points", None, message=(
+            f"{op}: argument 'points' is too short for its orders and strides "
+            f"({flat.size} values, {last_index + 1} needed)"))
 
 
 def _map1(op, target, u1, u2, rest):
@@ -86,7 +98,8 @@ def _map1(op, target, u1, u2, rest):
         stride = arr.shape[1]                       # PyOpenGL: ustride = dims[1]
         data = arr.reshape(-1)
     elif len(rest) == 3:
-        stride, order, data = int(rest[0]), int(rest[1]), _flat(rest[2]).reshape(-1)
+        stride, order = V.integer(op, "stride", rest[0]), V.integer(op, "order", rest[1])
+        data = _flat(rest[2]).reshape(-1)
     else:
         raise TypeError(f"{op}(target, u1, u2, points) or {op}(target, u1, u2, stride, order, points)")
     args = (target, u1, u2, *rest)
@@ -101,11 +114,12 @@ def _map1(op, target, u1, u2, rest):
     if key is None:
         return C.invalid_enum(op, *args)
     k = ATTRIBUTES[key][0]
-    if stride < k:
+    if stride < k or stride > V.GLINT_MAX:
         return C.invalid_value(op, *args, hint=f"stride {stride} < {k} components")
     st = C.current().state
     if st.texture.active_unit != 0:
         return C.invalid_operation(op, *args, hint="GL_ACTIVE_TEXTURE is not GL_TEXTURE0")
+    _check_extent(op, data, (order - 1) * stride + k - 1)
     index = np.arange(order)[:, None] * stride + np.arange(k)[None, :]
     pts = _gather(data, index, op).astype(F32)
     m = st.evaluator.map1[key]
@@ -126,7 +140,8 @@ def _map2(op, target, args):
         data = arr.reshape(-1)
     elif len(args) == 9:
         u1, u2, ustride, uorder, v1, v2, vstride, vorder, points = args
-        ustride, uorder, vstride, vorder = int(ustride), int(uorder), int(vstride), int(vorder)
+        ustride, uorder = V.integer(op, "ustride", ustride), V.integer(op, "uorder", uorder)
+        vstride, vorder = V.integer(op, "vstride", vstride), V.integer(op, "vorder", vorder)
         data = _flat(points).reshape(-1)
     else:
         raise TypeError(f"{op}(target, u1, u2, v1, v2, points) or "
@@ -147,11 +162,12 @@ def _map2(op, target, args):
     if key is None:
         return C.invalid_enum(op, *all_args)
     k = ATTRIBUTES[key][0]
-    if ustride < k or vstride < k:
+    if ustride < k or vstride < k or max(ustride, vstride) > V.GLINT_MAX:
         return C.invalid_value(op, *all_args, hint=f"stride < {k} components")
     st = C.current().state
     if st.texture.active_unit != 0:
         return C.invalid_operation(op, *all_args, hint="GL_ACTIVE_TEXTURE is not GL_TEXTURE0")
+    _check_extent(op, data, (uorder - 1) * ustride + (vorder - 1) * vstride + k - 1)
     index = (np.arange(uorder)[:, None, None] * ustride + np.arange(vorder)[None, :, None] * vstride
              + np.arange(k)[None, None, :])
     pts = _gather(data, index, op).astype(F32)
@@ -193,9 +209,10 @@ def glMapGrid1f(un, u1, u2):
     args = (un, u1, u2)
     if not C.outside_begin_end("glMapGrid1f", args):
         return
-    if int(un) < 1:
+    n = V.integer("glMapGrid1f", "un", un)
+    if not 1 <= n <= V.GLINT_MAX:
         return C.invalid_value("glMapGrid1f", *args)
-    _state().grid1 = (int(un), F32(u1), F32(u2))
+    _state().grid1 = (n, F32(u1), F32(u2))
 
 
 glMapGrid1d = glMapGrid1f
@@ -206,9 +223,10 @@ def glMapGrid2f(un, u1, u2, vn, v1, v2):
     args = (un, u1, u2, vn, v1, v2)
     if not C.outside_begin_end("glMapGrid2f", args):
         return
-    if int(un) < 1 or int(vn) < 1:
+    nu, nv = V.integer("glMapGrid2f", "un", un), V.integer("glMapGrid2f", "vn", vn)
+    if not (1 <= nu <= V.GLINT_MAX and 1 <= nv <= V.GLINT_MAX):
         return C.invalid_value("glMapGrid2f", *args)
-    _state().grid2 = (int(un), F32(u1), F32(u2), int(vn), F32(v1), F32(v2))
+    _state().grid2 = (nu, F32(u1), F32(u2), nv, F32(v1), F32(v2))
 
 
 glMapGrid2d = glMapGrid2f
@@ -336,20 +354,31 @@ def _step(n, a, b):
 def glEvalPoint1(i):
     """glEvalCoord1 at grid point i: u = i * du + u1 (spec 5.1)."""
     un, u1, u2 = _state().grid1
-    _emit("glEvalPoint1", F32(F32(int(i)) * _step(un, u1, u2) + u1))
+    i = V.integer("glEvalPoint1", "i", i)
+    _emit("glEvalPoint1", F32(F32(i) * _step(un, u1, u2) + u1))
 
 
 def glEvalPoint2(i, j):
     """glEvalCoord2 at grid point (i, j) (spec 5.1)."""
     un, u1, u2, vn, v1, v2 = _state().grid2
-    u = F32(F32(int(i)) * _step(un, u1, u2) + u1)
-    v = F32(F32(int(j)) * _step(vn, v1, v2) + v1)
+    i, j = V.integer("glEvalPoint2", "i", i), V.integer("glEvalPoint2", "j", j)
+    u = F32(F32(i) * _step(un, u1, u2) + u1)
+    v = F32(F32(j) * _step(vn, v1, v2) + v1)
     _emit("glEvalPoint2", u, v)
 
 
 def _draw(ctx, prim, positions, records):
     from ..state.draw import draw
     draw(ctx, prim, positions, records)
+
+
+def _grid_range(op, args, a, b, name_a, name_b):
+    """Grid points a..b as (first, count), or None after INVALID_VALUE (outside GLint)."""
+    a, b = V.integer(op, name_a, a), V.integer(op, name_b, b)
+    if not (V.GLINT_MIN <= a <= V.GLINT_MAX and V.GLINT_MIN <= b <= V.GLINT_MAX):
+        C.invalid_value(op, *args, hint="grid indices outside GLint")
+        return None
+    return a, max(b - a + 1, 0)
 
 
 def glEvalMesh1(mode, i1, i2):
@@ -360,10 +389,14 @@ def glEvalMesh1(mode, i1, i2):
     prim = {int(K.GL_POINT): Primitive.POINTS, int(K.GL_LINE): Primitive.LINE_STRIP}.get(int(mode))
     if prim is None:
         return C.invalid_enum("glEvalMesh1", *args)
+    r = _grid_range("glEvalMesh1", args, i1, i2, "i1", "i2")
+    if r is None or not V.fits("glEvalMesh1", args, r[1] * V.VERTEX_BYTES,
+                               f"a mesh of {r[1]} points"):
+        return
     ctx = C.current()
     st = ctx.state
     un, u1, u2 = st.evaluator.grid1
-    u = E.grid(u1, _step(un, u1, u2), int(i1), int(i2) - int(i1) + 1)
+    u = E.grid(u1, _step(un, u1, u2), r[0], r[1])
     got = evaluate(st, u) if u.size else None
     if got is not None:
         _draw(ctx, prim, *got)
@@ -377,11 +410,19 @@ def glEvalMesh2(mode, i1, i2, j1, j2):
     m = int(mode)
     if m not in (int(K.GL_POINT), int(K.GL_LINE), int(K.GL_FILL)):
         return C.invalid_enum("glEvalMesh2", *args)
+    ri = _grid_range("glEvalMesh2", args, i1, i2, "i1", "i2")
+    rj = _grid_range("glEvalMesh2", args, j1, j2, "j1", "j2")
+    if ri is None or rj is None:
+        return
+    # Points, plus one strip per row (and per column for GL_LINE).
+    nbytes = ri[1] * rj[1] * V.VERTEX_BYTES + (ri[1] + rj[1]) * V.SEGMENT_BYTES
+    if not V.fits("glEvalMesh2", args, nbytes, f"a {ri[1]}x{rj[1]} mesh"):
+        return
     ctx = C.current()
     st = ctx.state
     un, u1, u2, vn, v1, v2 = st.evaluator.grid2
-    u = E.grid(u1, _step(un, u1, u2), int(i1), int(i2) - int(i1) + 1)
-    v = E.grid(v1, _step(vn, v1, v2), int(j1), int(j2) - int(j1) + 1)
+    u = E.grid(u1, _step(un, u1, u2), ri[0], ri[1])
+    v = E.grid(v1, _step(vn, v1, v2), rj[0], rj[1])
     nu, nv = u.size, v.size
     if nu == 0 or nv == 0:
         return
@@ -394,15 +435,18 @@ def glEvalMesh2(mode, i1, i2, j1, j2):
     idx = np.arange(nv * nu).reshape(nv, nu)          # idx[j, i]: row j (v), column i (u)
     if m == int(K.GL_POINT):
         _draw(ctx, Primitive.POINTS, pos, rec)
-    elif m == int(K.GL_LINE):
-        for j in range(nv):
-            _draw(ctx, Primitive.LINE_STRIP, pos[idx[j]], rec[idx[j]])
-        for i in range(nu):
-            _draw(ctx, Primitive.LINE_STRIP, pos[idx[:, i]], rec[idx[:, i]])
+        return
+    # One strip per row (and per column), in Mesa's order; drawn as consecutive
+    # segments (state.draw.draw_segments: the same as one draw per strip, in
+    # fewer pipeline passes).
+    if m == int(K.GL_LINE):
+        strips = [(Primitive.LINE_STRIP, idx[j]) for j in range(nv)]
+        strips += [(Primitive.LINE_STRIP, idx[:, i]) for i in range(nu)]
     else:
-        for j in range(nv - 1):
-            strip = np.stack([idx[j], idx[j + 1]], axis=1).reshape(-1)   # (u,v), (u,v+dv), ...
-            _draw(ctx, Primitive.TRIANGLE_STRIP, pos[strip], rec[strip])
+        strips = [(Primitive.TRIANGLE_STRIP, np.stack([idx[j], idx[j + 1]], axis=1).reshape(-1))
+                  for j in range(nv - 1)]                 # (u,v), (u,v+dv), ...
+    from ..state.draw import draw_segments
+    draw_segments(ctx, [(prim, pos[s], rec[s]) for prim, s in strips])
 
 
 # --- glGetMap ---------------------------------------------------------------------------

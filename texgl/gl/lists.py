@@ -32,6 +32,7 @@ import copy
 import ctypes
 import functools
 import re
+import threading
 import types
 
 import numpy as np
@@ -39,6 +40,7 @@ import numpy as np
 from ..errors import GLError
 from ..state.gl_state import ClientArray
 from ..state.lists import MAX_LIST_NESTING, Op, list_state
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._get_registry import getters
@@ -47,7 +49,9 @@ __all__ = ["glGenLists", "glNewList", "glEndList", "glCallList", "glCallLists", 
            "glDeleteLists", "glIsList", "recordable", "install", "is_listable"]
 
 # Number of contexts with a list under construction: the wrappers' fast-path test.
+# Changed under _ACTIVE_LOCK (contexts in several threads may compile at once).
 _ACTIVE = 0
+_ACTIVE_LOCK = threading.Lock()
 
 # --- which commands are compiled (spec 5.4) -------------------------------------------
 
@@ -394,14 +398,16 @@ def _finish(ls) -> None:
 def glGenLists(range):
     """Reserve ``range`` consecutive list names; return the first (spec 5.4).
 
-    Returns 0 (and INVALID_VALUE) for a negative range, 0 for range 0.
+    Returns 0 (and INVALID_VALUE) for a negative range or one beyond
+    GLsizei, 0 for range 0, and 0 without an error when ``range`` consecutive
+    names are not available below 2**32 (spec 5.4).  Reserving costs O(1)
+    whatever the range.
     """
     op = "glGenLists"
     if not C.outside_begin_end(op, (range,)):
         return 0
-    n = int(range)
-    if n < 0:
-        C.invalid_value(op, range)
+    n = V.sizei(op, (range,), range, "range")
+    if n is None:
         return 0
     return list_state(C.current().state).gen_names(n)
 
@@ -416,8 +422,8 @@ def glNewList(list, mode):
     args = (list, mode)
     if not C.outside_begin_end(op, args):
         return
-    name = int(list)
-    if name == 0:                                   # Mesa's order of checks
+    name = V.integer(op, "list", list)
+    if name == 0 or not 0 <= name <= V.GLUINT_MAX:   # Mesa's order of checks
         return C.invalid_value(op, *args)
     m = int(mode)
     if m not in (int(K.GL_COMPILE), int(K.GL_COMPILE_AND_EXECUTE)):
@@ -428,7 +434,8 @@ def glNewList(list, mode):
     ls.building = []
     ls.building_name = name
     ls.execute = m == int(K.GL_COMPILE_AND_EXECUTE)
-    _ACTIVE += 1
+    with _ACTIVE_LOCK:
+        _ACTIVE += 1
 
 
 def glEndList():
@@ -444,7 +451,8 @@ def glEndList():
     ls.store(ls.building_name, ops)
     ls.building_name = 0
     ls.execute = False
-    _ACTIVE = max(0, _ACTIVE - 1)
+    with _ACTIVE_LOCK:
+        _ACTIVE = max(0, _ACTIVE - 1)
 
 
 def glCallList(list):
@@ -517,11 +525,12 @@ def glCallLists(lists, *args):
             data = (np.trunc(vals).astype(np.int64) & 0xFFFFFFFF).astype(np.uint32)
             n, type_ = data.size, int(K.GL_UNSIGNED_INT)
     elif len(args) == 2:
-        n, type_, data = int(lists), int(args[0]), args[1]
+        n = V.sizei(op, (lists, *args), lists, "n")
+        if n is None:
+            return
+        type_, data = V.integer(op, "type", args[0]), args[1]
     else:
         raise TypeError("glCallLists(lists) or glCallLists(n, type, lists)")
-    if n < 0:
-        return C.invalid_value(op, lists, *args)
     spec = _CALL_TYPES.get(type_)
     if spec is None:
         return C.invalid_enum(op, lists, *args)
@@ -544,16 +553,17 @@ def glDeleteLists(list, range):
     op = "glDeleteLists"
     if not C.outside_begin_end(op, (list, range)):
         return
-    if int(range) < 0:
-        return C.invalid_value(op, list, range)
-    list_state(C.current().state).delete(int(list), int(range))
+    n = V.sizei(op, (list, range), range, "range")
+    if n is None:
+        return
+    list_state(C.current().state).delete(V.integer(op, "list", list), n)
 
 
 def glIsList(list):
     """1 if ``list`` names a display list (including names reserved by glGenLists)."""
     if not C.outside_begin_end("glIsList", (list,)):
         return 0
-    return 1 if int(list) in list_state(C.current().state).lists else 0
+    return 1 if list_state(C.current().state).is_name(V.integer("glIsList", "list", list)) else 0
 
 
 def _list_mode(st):

@@ -25,6 +25,7 @@ import numpy as np
 from ..pipeline import pixel_transfer as PT
 from ..pipeline.framebuffer import DEPTH_MAX
 from ..pipeline.modes import PixelFormat, PixelType
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._get_registry import getters
@@ -133,9 +134,14 @@ def _store_set(op, pname, value):
         v = bool(value)
     else:
         # Mesa rounds float arguments to the nearest integer (IROUND).
-        v = int(np.floor(float(value) + 0.5)) if isinstance(value, float) else int(value)
+        if isinstance(value, float):
+            v = V.integer(op, "param", np.floor(value + 0.5) if np.isfinite(value) else value)
+        else:
+            v = V.integer(op, "param", value)
         if v < 0:
             return C.invalid_value(op, pname, value, hint="must not be negative")
+        if v > V.GLINT_MAX:
+            return C.invalid_value(op, pname, value, hint="beyond GLint")
         if field == "alignment" and v not in (1, 2, 4, 8):
             return C.invalid_value(op, pname, value, hint="alignment must be 1, 2, 4 or 8")
     ps = pixel_stores(C.current().state)
@@ -267,10 +273,13 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
         return None
     ctx = C.current()
     st = ctx.state
-    x, y, width, height = int(x), int(y), int(width), int(height)
+    x, y = V.integer(op, "x", x), V.integer(op, "y", y)
+    width, height = V.integer(op, "width", width), V.integer(op, "height", height)
     pyopengl_pack_setup(st, 3)
     if width < 0 or height < 0:
         return C.invalid_value(op, *args, hint="negative width or height")
+    if max(width, height) > V.GLSIZEI_MAX or not V.GLINT_MIN <= min(x, y) <= max(x, y) <= V.GLINT_MAX:
+        return C.invalid_value(op, *args, hint="beyond the GLint/GLsizei range")
     ft = check_format_type(op, args, format, type, allow_bitmap=True)
     if ft is None:
         return None
@@ -280,6 +289,9 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     if ptype == PixelType.BITMAP:
         return C.invalid_enum(op, *args, hint="GL_BITMAP cannot be read")
     store = pixel_stores(st).pack
+    nbytes = width * height * V.PIXEL_BYTES + PT.required_bytes(fmt, ptype, width, height, 1, store)
+    if not V.fits(op, args, nbytes, f"reading {width}x{height} pixels"):
+        return None
     fb = ctx.framebuffer
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = read_region(fb, x, y, width, height, "depth")

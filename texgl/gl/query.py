@@ -36,8 +36,7 @@ def glGetError():
     st = ctx.state
     if st.batch is not None:
         # Not allowed between glBegin/glEnd: record INVALID_OPERATION, return 0.
-        if st.error == 0:
-            st.error = C.GL_INVALID_OPERATION
+        C.error(C.GL_INVALID_OPERATION, "glGetError", (), "not allowed between glBegin and glEnd")
         return 0
     err, st.error = st.error, 0
     return int(err)

@@ -19,12 +19,13 @@ from ..pipeline import pixel_transfer as PT
 from ..pipeline.fragments import VaryingLayout
 from ..pipeline.modes import PixelFormat
 from ..state.draw import draw_params
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._arrays import pixel_bytes
 from ._get_registry import getters
 from .pixels import ABGR, array_dtype, check_format_type, pixel_stores
-from .vertex import _plain, _vector
+from .vertex import _plain, _polymorphic, _vector
 
 
 def _set_raster(op, x, y, z, w):
@@ -106,9 +107,8 @@ for _n in (2, 3, 4):
 
 
 def glRasterPos(*args):
-    """PyOpenGL's polymorphic glRasterPos."""
-    if len(args) == 1:
-        args = tuple(np.asarray(args[0], np.float64).reshape(-1).tolist())
+    """PyOpenGL's polymorphic glRasterPos: 2, 3 or 4 coordinates, or one sequence of them."""
+    args = _polymorphic("glRasterPos", args, (2, 3, 4))
     _ns[f"glRasterPos{len(args)}d"](*args)
 
 
@@ -131,23 +131,30 @@ def _raster_attrs(ctx, rp):
     return attrs
 
 
-def _zoomed_pixels(xr, yr, w, h, zx, zy):
+def _zoomed_pixels(xr, yr, w, h, zx, zy, fb_w, fb_h):
     """Window pixels covered by each image pixel under zoom (spec 3.6.5): the
     pixel centres between xr + zx*i and xr + zx*(i+1) (likewise in y).
 
     A centre exactly on a boundary goes to the pixel below it, as softpipe's
     textured-quad DrawPixels resolves those ties (its interpolated texture
-    coordinate lands a hair under the texel edge).
+    coordinate lands a hair under the texel edge).  Only pixels inside the
+    ``fb_w`` x ``fb_h`` window are produced (the others would be discarded):
+    a large zoom factor therefore costs at most one fragment per window
+    pixel and image pixel row/column.
     """
-    def span(origin, count, zoom):
-        edges = origin + zoom * np.arange(count + 1)
-        lo = np.minimum(edges[:-1], edges[1:])
-        hi = np.maximum(edges[:-1], edges[1:])
-        first = (np.floor(lo - 0.5) + 1).astype(np.int64)   # centres in (lo, hi]
-        last = (np.floor(hi - 0.5) + 1).astype(np.int64)    # exclusive
-        return first, last
-    fx, lx = span(xr, w, zx)
-    fy, ly = span(yr, h, zy)
+    def span(origin, count, zoom, limit):
+        with np.errstate(all="ignore"):
+            edges = origin + zoom * np.arange(count + 1)
+            lo = np.minimum(edges[:-1], edges[1:])
+            hi = np.maximum(edges[:-1], edges[1:])
+            first = np.floor(lo - 0.5) + 1                  # centres in (lo, hi]
+            last = np.floor(hi - 0.5) + 1                   # exclusive
+        # Clip to the window before converting (inf and NaN zooms land on nothing).
+        first = np.nan_to_num(np.clip(first, 0, limit), nan=limit).astype(np.int64)
+        last = np.nan_to_num(np.clip(last, 0, limit), nan=0).astype(np.int64)
+        return first, np.maximum(first, last)
+    fx, lx = span(xr, w, zx, fb_w)
+    fy, ly = span(yr, h, zy, fb_h)
     xs = [np.arange(a, b) for a, b in zip(fx, lx)]
     ys = [np.arange(a, b) for a, b in zip(fy, ly)]
     src_x = np.concatenate([np.full(len(r), i) for i, r in enumerate(xs)]) if w else np.empty(0, int)
@@ -164,8 +171,8 @@ def glDrawPixels(width, height, format, type, pixels):
     op = "glDrawPixels"
     if not C.outside_begin_end(op, args):
         return
-    w, h = int(width), int(height)
-    if w < 0 or h < 0:
+    w, h = V.integer(op, "width", width), V.integer(op, "height", height)
+    if w < 0 or h < 0 or max(w, h) > V.GLSIZEI_MAX:
         return C.invalid_value(op, *args)
     ft = check_format_type(op, args, format, type)
     if ft is None:
@@ -184,10 +191,16 @@ def glDrawPixels(width, height, format, type, pixels):
     if not rp.valid or w == 0 or h == 0:
         return                                   # spec 2.13: nothing is drawn
     xr, yr, zr = rp.window[:3]
+    if not (math.isfinite(xr) and math.isfinite(yr)):
+        return                                   # an image at infinity covers no pixel
+    if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
+        return
     zx, zy = rp.zoom
+    fb = ctx.framebuffer
     # Mesa places the image at the raster position rounded to whole pixels
     # (_mesa_DrawPixels: IROUND of RasterPos), then zooms from there.
-    wx, wy, sx, sy = _zoomed_pixels(math.floor(xr + 0.5), math.floor(yr + 0.5), w, h, zx, zy)
+    wx, wy, sx, sy = _zoomed_pixels(math.floor(xr + 0.5), math.floor(yr + 0.5), w, h, zx, zy,
+                                    fb.width, fb.height)
     params = draw_params(ctx)
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = PT.unpack_pixels(buf, fmt, ptype, w, h, 1, store)[0]
@@ -205,6 +218,16 @@ def glDrawPixels(width, height, format, type, pixels):
                                            z, colors, _raster_attrs(ctx, rp), params)
 
 
+def _bitmap_bytes(w, h, store) -> int:
+    """Bytes of GL_BITMAP data a w x h bitmap reads (spec 3.6.4), without allocating."""
+    row_px = store.row_length or w
+    row_bytes = -(-row_px // 8)
+    a = store.alignment
+    stride = -(-row_bytes // a) * a
+    skip = store.skip_rows * stride + store.skip_pixels // 8
+    return skip + (h - 1) * stride + row_bytes if h else 0
+
+
 def _bitmap_bits(data, w, h, store) -> np.ndarray | None:
     """(h, w) bool from GL_BITMAP data: rows of ceil(w/8) bytes, most significant
     bit first unless UNPACK_LSB_FIRST, padded to UNPACK_ALIGNMENT (spec 3.6.4)."""
@@ -213,10 +236,9 @@ def _bitmap_bits(data, w, h, store) -> np.ndarray | None:
     a = store.alignment
     stride = -(-row_bytes // a) * a
     skip = store.skip_rows * stride + store.skip_pixels // 8
-    need = skip + (h - 1) * stride + row_bytes if h else 0
-    if data.size < need:
+    if data.size < _bitmap_bytes(w, h, store):
         return None
-    rows = np.stack([data[skip + r * stride: skip + r * stride + row_bytes] for r in range(h)]) \
+    rows = np.lib.stride_tricks.as_strided(data[skip:], (h, row_bytes), (stride, 1)).copy() \
         if h else np.zeros((0, row_bytes), np.uint8)
     bits = np.unpackbits(rows, axis=1, bitorder="little" if store.lsb_first else "big")
     start = store.skip_pixels % 8
@@ -229,30 +251,39 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     op = "glBitmap"
     if not C.outside_begin_end(op, args):
         return
-    w, h = int(width), int(height)
-    if w < 0 or h < 0:
+    w, h = V.integer(op, "width", width), V.integer(op, "height", height)
+    xo, yo = V.number(op, "xorig", xorig), V.number(op, "yorig", yorig)
+    xm, ym = V.number(op, "xmove", xmove), V.number(op, "ymove", ymove)
+    if w < 0 or h < 0 or max(w, h) > V.GLSIZEI_MAX:
         return C.invalid_value(op, *args)
     ctx = C.current()
     st = ctx.state
     rp = st.raster_pos
-    bits = np.zeros((h, w), bool)
+    bits = None
     if w and h and bitmap is not None:
+        # Check the data's length before anything is sized from width and height.
+        store = pixel_stores(st).unpack
         data = pixel_bytes(bitmap, np.uint8)
-        got = None if data is None else _bitmap_bits(data, w, h, pixel_stores(st).unpack)
-        if got is None:
-            return C.invalid_operation(op, *args, hint="bitmap data is too short")
-        bits = got
+        need = _bitmap_bytes(w, h, store)
+        if data is None or data.size < need:
+            have = 0 if data is None else data.size
+            return C.invalid_operation(op, *args, hint=(
+                f"bitmap data has {have} bytes, a {w}x{h} bitmap needs {need}"))
+        if not V.fits(op, args, w * h * 2, f"a {w}x{h} bitmap"):
+            return
+        bits = _bitmap_bits(data, w, h, store)
     if not rp.valid:
         return
     xr, yr, zr = rp.window[:3]
-    jj, ii = np.nonzero(bits)
-    if len(ii):
-        x0, y0 = math.floor(xr - float(xorig)), math.floor(yr - float(yorig))
+    jj, ii = np.nonzero(bits) if bits is not None else (np.empty(0, int), np.empty(0, int))
+    fx, fy = xr - xo, yr - yo
+    if len(ii) and math.isfinite(fx) and math.isfinite(fy):
+        x0, y0 = math.floor(fx), math.floor(fy)
         with np.errstate(all="ignore"):
             pipeline_draw.draw_pixel_fragments(ctx.framebuffer, (x0 + ii).astype(np.int32),
                                                (y0 + jj).astype(np.int32), zr, None,
                                                _raster_attrs(ctx, rp), draw_params(ctx))
-    rp.window = (xr + float(xmove), yr + float(ymove), zr, rp.window[3])
+    rp.window = (xr + xm, yr + ym, zr, rp.window[3])
 
 
 getters({

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import ArgumentTypeError, ArgumentValueError
 from ..pipeline import pixel_transfer as PT
 from ..pipeline.mipmap_generate import downsample
 from ..pipeline.modes import BaseFormat, CompareFunc, Filter, PixelFormat, TextureTarget, Wrap
@@ -37,6 +38,7 @@ from ..pipeline.texture_format import (
 )
 from ..state import limits
 from ..state.texture import TextureImage, TextureObject
+from . import _check as V
 from . import _context as C
 from . import constants as K
 from ._arrays import as_floats, as_names, pixel_bytes
@@ -133,12 +135,14 @@ def glGenTextures(n):
     op = "glGenTextures"
     if not C.outside_begin_end(op, (n,)):
         return None
-    n = int(n)
-    if n < 0:
-        return C.invalid_value(op, n)
-    names = C.current().state.texture.gen_names(n)
-    arr = np.array(names, np.uint32)
-    return arr[0] if n == 1 else arr
+    count = V.sizei(op, (n,), n, "n")
+    if count is None or not V.fits(op, (n,), count * V.NAME_BYTES, f"{count} texture names"):
+        return None
+    names = C.current().state.texture.gen_names(count)
+    if names is None:
+        return C.out_of_memory(op, n, hint=f"fewer than {count} unused texture names are left")
+    arr = np.arange(names.start, names.stop, dtype=np.uint32)
+    return arr[0] if count == 1 else arr
 
 
 def glBindTexture(target, texture):
@@ -177,9 +181,9 @@ def glDeleteTextures(*args):
     if not C.outside_begin_end(op, args):
         return
     if len(args) == 2:
-        n = int(args[0])
-        if n < 0:
-            return C.invalid_value(op, *args)
+        n = V.sizei(op, args, args[0], "n")
+        if n is None:
+            return
         names = as_names(args[1])[:n]
     elif len(args) == 1:
         names = as_names(args[0])
@@ -208,9 +212,9 @@ def glPrioritizeTextures(*args):
     if not C.outside_begin_end(op, args):
         return
     if len(args) == 3:
-        n = int(args[0])
-        if n < 0:
-            return C.invalid_value(op, *args)
+        n = V.sizei(op, args, args[0], "n")
+        if n is None:
+            return
         names, prios = as_names(args[1])[:n], as_names_f(args[2])[:n]
     else:
         names, prios = as_names(args[0]), as_names_f(args[1])
@@ -236,9 +240,9 @@ def glAreTexturesResident(*args):
     if not C.outside_begin_end(op, args):
         return None
     if len(args) >= 2 and not hasattr(args[0], "__len__"):
-        n = int(args[0])
-        if n < 0:
-            return C.invalid_value(op, *args)
+        n = V.sizei(op, args, args[0], "n")
+        if n is None:
+            return None
         names = as_names(args[1])[:n]
     else:
         names = as_names(args[0])
@@ -352,8 +356,10 @@ def _tex_image(op, args, dims, targets, target, level, internalformat, w, h, d, 
     if entry is None:
         return C.invalid_enum(op, *args, hint="bad target")
     t, face, proxy = entry
-    level, border = int(level), int(border)
-    w, h, d = int(w), int(h), int(d)
+    level, border = V.integer(op, "level", level), V.integer(op, "border", border)
+    w = V.integer(op, "width", w)
+    h = V.integer(op, "height", h)
+    d = V.integer(op, "depth", d)
     if not _check_level(op, args, t, level):
         return
     ft = check_format_type(op, args, format, type)
@@ -368,6 +374,13 @@ def _tex_image(op, args, dims, targets, target, level, internalformat, w, h, d, 
     legal = _legal_size(t, level, border, sizes)
     if not legal and not proxy:
         return C.invalid_value(op, *args, hint="size out of range for this level")
+    # The memory budget (texgl.config.MAX_ALLOCATION): a proxy answers "does not
+    # fit" exactly when the real call would report OUT_OF_MEMORY (Mesa's
+    # TestProxyTexImage / "image too large" rule).
+    nbytes = w * h * d * V.TEXEL_BYTES
+    if legal and not V.within_budget(nbytes) and not proxy:
+        return V.fits(op, args, nbytes, f"a {'x'.join(map(str, sizes))} texture image")
+    legal = legal and V.within_budget(nbytes)
     if t == _T.TEXTURE_CUBE_MAP and w != h:
         return C.invalid_value(op, *args, hint="cube map faces must be square")
     texfmt = INTERNAL_FORMATS.get(int(internalformat))
@@ -556,6 +569,8 @@ def _copy_tex_image(op, args, dims, target, level, internalformat, x, y, w, h, b
         return C.invalid_value(op, *args, hint="size out of range for this level")
     if t == _T.TEXTURE_CUBE_MAP and w != h:
         return C.invalid_value(op, *args, hint="cube map faces must be square")
+    if not V.fits(op, args, w * h * (V.PIXEL_BYTES + V.TEXEL_BYTES), f"a {w}x{h} copied image"):
+        return
     obj = ctx.state.texture.bound(t)
     if w == 0 or h == 0:
         obj.set_image(face, level, None)
@@ -1049,22 +1064,37 @@ _TYPED_IMAGE = {"b": (K.GL_BYTE, np.int8), "ub": (K.GL_UNSIGNED_BYTE, np.uint8),
                 "f": (K.GL_FLOAT, np.float32)}
 
 
+def _typed_pixels(op, pixels, dtype, rank):
+    """The pixels of a typed image call as an array with at least ``rank`` axes."""
+    try:
+        a = np.asarray(pixels, dtype)
+    except (TypeError, ValueError, OverflowError):
+        raise ArgumentTypeError(op, "pixels", pixels, f"an array of {np.dtype(dtype).name} "
+                                "values (or numbers convertible to them)") from None
+    if a.ndim < rank:
+        shape = "(width, height[, components])" if rank == 2 else "(width[, components])"
+        raise ArgumentValueError(op, "pixels", pixels, message=(
+            f"{op}: argument 'pixels' must be an array shaped {shape} -- PyOpenGL takes the "
+            f"size from its shape -- got shape {a.shape}"))
+    return a
+
+
 def _typed_image_functions(sfx, gltype, dtype):
     def tex1d(target, level, internalformat, border, format, pixels):
-        a = np.asarray(pixels, dtype)
+        a = _typed_pixels(f"glTexImage1D{sfx}", pixels, dtype, 1)
         return glTexImage1D(target, level, internalformat, a.shape[0], border, format, gltype, a)
 
     def tex2d(target, level, internalformat, border, format, pixels):
-        a = np.asarray(pixels, dtype)
+        a = _typed_pixels(f"glTexImage2D{sfx}", pixels, dtype, 2)
         return glTexImage2D(target, level, internalformat, a.shape[0], a.shape[1], border,
                             format, gltype, a)
 
     def sub1d(target, level, xoffset, format, pixels):
-        a = np.asarray(pixels, dtype)
+        a = _typed_pixels(f"glTexSubImage1D{sfx}", pixels, dtype, 1)
         return glTexSubImage1D(target, level, xoffset, a.shape[0], format, gltype, a)
 
     def sub2d(target, level, xoffset, yoffset, format, pixels):
-        a = np.asarray(pixels, dtype)
+        a = _typed_pixels(f"glTexSubImage2D{sfx}", pixels, dtype, 2)
         return glTexSubImage2D(target, level, xoffset, yoffset, a.shape[0], a.shape[1],
                                format, gltype, a)
 

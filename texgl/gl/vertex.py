@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import ArgumentTypeError
 from ..pipeline.modes import Primitive
 from ..state.gl_state import ImmediateBatch
 from ..state import limits
@@ -240,27 +241,48 @@ def glEdgeFlagv(flag):
 
 
 # PyOpenGL's polymorphic forms: the argument count picks the variant.
+def _polymorphic(op, args, counts):
+    """The coordinates of a polymorphic call: n numbers or one sequence of n."""
+    if len(args) == 1 and not isinstance(args[0], (int, float, np.number)):
+        try:
+            vals = np.asarray(args[0], dtype=np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            raise ArgumentTypeError(op, "args", args[0],
+                                    f"{_counts_text(counts)} numbers or one sequence of them") from None
+        args = tuple(vals.tolist())
+    if len(args) not in counts:
+        raise ArgumentTypeError(op, None, None, message=(
+            f"{op} takes {_counts_text(counts)} coordinates (or one sequence of them), "
+            f"got {len(args)}"))
+    return args
+
+
+def _counts_text(counts):
+    counts = [str(c) for c in counts]
+    return counts[0] if len(counts) == 1 else ", ".join(counts[:-1]) + " or " + counts[-1]
+
+
 def glVertex(*args):
-    if len(args) == 1:
-        args = tuple(_vector("glVertex", args[0], len(np.asarray(args[0]).reshape(-1))))
+    """PyOpenGL's polymorphic glVertex: 2, 3 or 4 coordinates, or one sequence of them."""
+    args = _polymorphic("glVertex", args, (2, 3, 4))
     _ns[f"glVertex{len(args)}d"](*args)
 
 
 def glColor(*args):
-    if len(args) == 1:
-        args = tuple(np.asarray(args[0], dtype=np.float64).reshape(-1).tolist())
+    """PyOpenGL's polymorphic glColor: 3 or 4 components, or one sequence of them."""
+    args = _polymorphic("glColor", args, (3, 4))
     _ns[f"glColor{len(args)}d"](*args)
 
 
 def glTexCoord(*args):
-    if len(args) == 1:
-        args = tuple(np.asarray(args[0], dtype=np.float64).reshape(-1).tolist())
+    """PyOpenGL's polymorphic glTexCoord: 1 to 4 coordinates, or one sequence of them."""
+    args = _polymorphic("glTexCoord", args, (1, 2, 3, 4))
     _ns[f"glTexCoord{len(args)}d"](*args)
 
 
 def glNormal(*args):
-    if len(args) == 1:
-        args = tuple(np.asarray(args[0], dtype=np.float64).reshape(-1).tolist())
+    """PyOpenGL's polymorphic glNormal: 3 components, or one sequence of them."""
+    args = _polymorphic("glNormal", args, (3,))
     glNormal3d(*args)
 
 

@@ -19,3 +19,24 @@ from .mipmap import (  # noqa: E402  (libutil/mipmap.c)
 )
 __all__ += ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps",
             "gluBuild2DMipmapLevels", "gluScaleImage"]
+
+
+def _install_guards() -> None:
+    """Every glu* entry point goes through the guard (texgl.gl._guard), in its module
+    and here, so no raw Python error escapes a GLU call."""
+    import sys
+
+    from ..gl._guard import install
+    from . import errors, matrix, mipmap, project, quadric
+    for mod in (matrix, project, errors, quadric, mipmap):
+        install(mod, prefixes=("glu",))
+    this = sys.modules[__name__]
+    for name in __all__:
+        if name.startswith("glu"):
+            for mod in (matrix, project, errors, quadric, mipmap):
+                if name in vars(mod):
+                    setattr(this, name, getattr(mod, name))
+                    break
+
+
+_install_guards()

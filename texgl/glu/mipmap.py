@@ -57,13 +57,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from .. import config
+from ..errors import ArgumentTypeError, ArgumentValueError
+from ..gl import _check as V
 from ..gl import constants as K
 from ..gl import _context as C
 from ..gl.pixels import PIXEL_FORMATS, PIXEL_TYPES
 from ..pipeline import pixel_transfer as PT
 from ..pipeline.modes import PixelFormat, PixelType
-from .errors import GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE
+from .errors import GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GLU_OUT_OF_MEMORY
 
 __all__ = ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps",
            "gluBuild2DMipmapLevels", "gluScaleImage", "nearest_power", "compute_log",
@@ -495,6 +496,38 @@ def _components(fmt: PixelFormat, ptype: PixelType) -> int:
     return {_F.RGB: 3, _F.BGR: 3, _F.LUMINANCE_ALPHA: 2, _F.RGBA: 4, _F.BGRA: 4}.get(fmt, 1)
 
 
+class _Op:
+    """The GLU entry point running in this thread, for argument error messages."""
+
+    def __init__(self):
+        import threading
+        self._tls = threading.local()
+
+    def get(self) -> str:
+        return getattr(self._tls, "name", "glu")
+
+    @contextmanager
+    def __call__(self, name):
+        saved = self.get()
+        self._tls.name = name
+        try:
+            yield
+        finally:
+            self._tls.name = saved
+
+
+_OP = _Op()
+
+#: Working bytes per texel of GLU's image processing (the client image, its
+#: 16-bit or typed copy, the rescaled image and the mipmap chain).
+_GLU_TEXEL_BYTES = 64
+
+
+def _affordable(*sizes) -> bool:
+    """GLU's malloc: whether images of these texel counts fit the memory budget."""
+    return V.within_budget(sum(int(s) for s in sizes) * _GLU_TEXEL_BYTES)
+
+
 def _client_image(data, fmt, ptype, w, h):
     """The client image as (h, w, n) elements of its type (unpack state applied)."""
     from ..gl._arrays import pixel_bytes
@@ -502,7 +535,11 @@ def _client_image(data, fmt, ptype, w, h):
     store = pixel_stores(C.current().state).unpack
     buf = pixel_bytes(data, array_dtype(ptype))
     if buf is None:
-        raise ValueError("GLU mipmap building needs pixel data")
+        raise ArgumentTypeError(_OP.get(), "data", None, "the image's pixels (bytes or an array)")
+    need = PT.required_bytes(fmt, ptype, w, h, 1, store)
+    if buf.size < need:
+        raise ArgumentValueError(_OP.get(), "data", None, message=(
+            f"{_OP.get()}: argument 'data' has {buf.size} bytes, a {w}x{h} image needs {need}"))
     # PT._elements applies row length, skips, alignment and byte swapping.
     el = PT._elements(buf, fmt, ptype, w, h, 1, store)
     n = _components(fmt, ptype)
@@ -520,14 +557,13 @@ def _gl_as_in_c():
     from ..gl.pixels import pixel_stores
     st = C.current().state
     ps = pixel_stores(st)
-    saved_unpack, saved_check = ps.unpack, config.ERROR_CHECKING
+    saved_unpack = ps.unpack
     ps.unpack = replace(ps.unpack, alignment=1, row_length=0, skip_rows=0, skip_pixels=0,
                         swap_bytes=False, skip_images=0, image_height=0)
-    config.ERROR_CHECKING = False
     try:
-        yield
+        with C.quiet():              # this thread only: other threads keep raising
+            yield
     finally:
-        config.ERROR_CHECKING = saved_check
         ps.unpack = saved_unpack
 
 
@@ -591,18 +627,23 @@ def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, 
         0, or GLU_INVALID_ENUM / GLU_INVALID_OPERATION / GLU_INVALID_VALUE
         (nothing uploaded).
     """
+    op = "gluBuild2DMipmapLevels"
     rc = _check_args(format, type)
     if rc:
         return rc
-    width, height = int(width), int(height)
+    width, height = V.integer(op, "width", width), V.integer(op, "height", height)
     if width < 1 or height < 1:
         return GLU_INVALID_VALUE
-    user, base, top = int(level), int(base), int(max)
+    user, base, top = V.integer(op, "level", level), V.integer(op, "base", base), \
+        V.integer(op, "max", max)
     levels = _pymax(compute_log(width), compute_log(height)) + user
     if not _legal_levels(user, base, top, levels):
         return GLU_INVALID_VALUE
-    return _run_2d(target, internalFormat, width, height, width, height, format, type,
-                   user, base, top, data)
+    if not _affordable(width * height):
+        return GLU_OUT_OF_MEMORY
+    with _OP(op):
+        return _run_2d(target, internalFormat, width, height, width, height, format, type,
+                       user, base, top, data)
 
 
 def _pymax(a, b):
@@ -652,17 +693,23 @@ def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
         0, or GLU_INVALID_ENUM / GLU_INVALID_OPERATION / GLU_INVALID_VALUE
         (nothing uploaded).
     """
+    op = "gluBuild2DMipmaps"
     rc = _check_args(format, type)
     if rc:
         return rc
-    width, height = int(width), int(height)
+    width, height = V.integer(op, "width", width), V.integer(op, "height", height)
     if width < 1 or height < 1:
         return GLU_INVALID_VALUE
+    if not _affordable(width * height):
+        return GLU_OUT_OF_MEMORY
     with _gl_as_in_c():
         wp, hp = _closest_fit(target, width, height, internalFormat, format, type, False)
+    if not _affordable(width * height, wp * hp):
+        return GLU_OUT_OF_MEMORY
     levels = _pymax(compute_log(wp), compute_log(hp))
-    return _run_2d(target, internalFormat, width, height, wp, hp, format, type, 0, 0, levels,
-                   data)
+    with _OP(op):
+        return _run_2d(target, internalFormat, width, height, wp, hp, format, type, 0, 0,
+                       levels, data)
 
 
 # --- 1D ------------------------------------------------------------------------------
@@ -698,16 +745,22 @@ def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, level, b
     int
         0 or a GLU error code (nothing uploaded).
     """
+    op = "gluBuild1DMipmapLevels"
     rc = _check_args(format, type)
     if rc:
         return rc
-    width = int(width)
+    width = V.integer(op, "width", width)
     if width < 1:
         return GLU_INVALID_VALUE
-    user, base, top = int(level), int(base), int(max)
+    user, base, top = V.integer(op, "level", level), V.integer(op, "base", base), \
+        V.integer(op, "max", max)
     if not _legal_levels(user, base, top, compute_log(width) + user):
         return GLU_INVALID_VALUE
-    return _run_1d(target, internalFormat, width, width, format, type, user, base, top, data)
+    if not _affordable(width):
+        return GLU_OUT_OF_MEMORY
+    with _OP(op):
+        return _run_1d(target, internalFormat, width, width, format, type, user, base, top,
+                       data)
 
 
 def gluBuild1DMipmaps(target, internalFormat, width, format, type, data) -> int:
@@ -721,16 +774,20 @@ def gluBuild1DMipmaps(target, internalFormat, width, format, type, data) -> int:
     int
         0 or a GLU error code (nothing uploaded).
     """
+    op = "gluBuild1DMipmaps"
     rc = _check_args(format, type)
     if rc:
         return rc
-    width = int(width)
+    width = V.integer(op, "width", width)
     if width < 1:
         return GLU_INVALID_VALUE
+    if not _affordable(width):
+        return GLU_OUT_OF_MEMORY
     with _gl_as_in_c():
         wp, _ = _closest_fit(target, width, 1, internalFormat, format, type, True)
-    return _run_1d(target, internalFormat, width, wp, format, type, 0, 0, compute_log(wp),
-                   data)
+    with _OP(op):
+        return _run_1d(target, internalFormat, width, wp, format, type, 0, 0, compute_log(wp),
+                       data)
 
 
 # --- gluScaleImage -------------------------------------------------------------------
@@ -761,7 +818,9 @@ def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout
     def ret(code, arr=None):
         return code if dataout is not None else (code, arr)
 
-    wi, hi, wo, ho = int(widthin), int(heightin), int(widthout), int(heightout)
+    op = "gluScaleImage"
+    wi, hi = V.integer(op, "widthin", widthin), V.integer(op, "heightin", heightin)
+    wo, ho = V.integer(op, "widthout", widthout), V.integer(op, "heightout", heightout)
     if wi == 0 or hi == 0 or wo == 0 or ho == 0:
         return ret(0, np.zeros(0, np.uint8))
     if wi < 0 or hi < 0 or wo < 0 or ho < 0:
@@ -772,7 +831,12 @@ def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout
             return ret(rc)
     fmt, pin = _decode(format, typein)
     _, pout = _decode(format, typeout)
-    img = _client_image(datain, fmt, pin, wi, hi)
+    from ..gl.pixels import pixel_stores as _ps
+    if not _affordable(wi * hi, wo * ho) or not V.within_budget(
+            PT.required_bytes(fmt, pout, wo, ho, 1, _ps(C.current().state).pack)):
+        return ret(GLU_OUT_OF_MEMORY)
+    with _OP(op):
+        img = _client_image(datain, fmt, pin, wi, hi)
     u = _fill_packed(img, pin) if PT.is_packed(pin) else _fill_ushort(img, pin)
     res = scale_image_ushort(u, wo, ho)
     el = _empty_packed(res, pout) if PT.is_packed(pout) else _empty_ushort(res, pout)

@@ -51,6 +51,8 @@ import math
 
 import numpy as np
 
+from ..errors import ArgumentTypeError, ArgumentValueError
+from ..gl import _check as V
 from ..gl import _context as C
 
 try:
@@ -77,6 +79,7 @@ GLU_INSIDE = 100021
 GLU_ERROR = 100103
 GLU_INVALID_ENUM = 100900
 GLU_INVALID_VALUE = 100901
+GLU_OUT_OF_MEMORY = 100902
 
 _CACHE_SIZE = 240
 _PI = 3.14159265358979323846
@@ -132,6 +135,36 @@ def _error(q: GLUquadric, code: int) -> None:
         q.error_callback(code)
 
 
+def _quadric(op: str, quad) -> GLUquadric:
+    """``quad`` itself, or a TypeError naming the call (SGI GLU would crash on it)."""
+    if not isinstance(quad, GLUquadric):
+        raise ArgumentTypeError(op, "quad", quad, "a GLUquadric object from gluNewQuadric()")
+    return quad
+
+
+def _count(op: str, name: str, v) -> int:
+    """A GLint count of a quadric: an int, or a named error (beyond GLint too)."""
+    n = V.integer(op, name, v, "an integer (GLint)")
+    if not V.GLINT_MIN <= n <= V.GLINT_MAX:
+        raise ArgumentValueError(op, name, v, "an integer within GLint (-2**31 .. 2**31 - 1)")
+    return n
+
+
+def _affordable(op: str, quad: GLUquadric, vertices: int, segments: int) -> bool:
+    """The memory budget of a tessellation (texgl.config.MAX_ALLOCATION).
+
+    Over budget: GLU_OUT_OF_MEMORY through the quadric's error callback or,
+    without one, GL_OUT_OF_MEMORY from the call (never a silent no-op).
+    """
+    nbytes = vertices * V.VERTEX_BYTES + segments * V.SEGMENT_BYTES
+    if V.within_budget(nbytes):
+        return True
+    if quad.error_callback is not None:
+        _error(quad, GLU_OUT_OF_MEMORY)
+        return False
+    return V.fits(op, (quad,), nbytes, f"a tessellation of {vertices} vertices")
+
+
 # --- the quadric object ------------------------------------------------------------------
 
 def gluNewQuadric():
@@ -146,35 +179,42 @@ def gluDeleteQuadric(quad):
 
 def gluQuadricCallback(quad, which=GLU_ERROR, function=None):
     """Set the GLU_ERROR callback; other ``which`` raise ValueError, as in PyOpenGL."""
+    _quadric("gluQuadricCallback", quad)
+    if function is not None and not callable(function):
+        raise ArgumentTypeError("gluQuadricCallback", "function", function,
+                                "a callable taking the GLU error code, or None")
     return quad.addCallback(which, function)
 
 
-def _setter(attr, allowed):
+def _setter(op, attr, allowed):
     def set_(quad, value):
-        if int(value) not in allowed:
+        _quadric(op, quad)
+        v = V.integer(op, attr, value, "a GLU enum (an int such as GLU_FILL)")
+        if v not in allowed:
             return _error(quad, GLU_INVALID_ENUM)
-        setattr(quad, attr, int(value))
+        setattr(quad, attr, v)
     return set_
 
 
 def gluQuadricNormals(quad, normals):
     """GLU_NONE, GLU_FLAT or GLU_SMOOTH; anything else is GLU_INVALID_ENUM."""
-    _setter("normals", (GLU_SMOOTH, GLU_FLAT, GLU_NONE))(quad, normals)
+    _setter("gluQuadricNormals", "normals", (GLU_SMOOTH, GLU_FLAT, GLU_NONE))(quad, normals)
 
 
 def gluQuadricDrawStyle(quad, drawStyle):
     """GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT; else GLU_INVALID_ENUM."""
-    _setter("draw_style", (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE))(quad, drawStyle)
+    _setter("gluQuadricDrawStyle", "draw_style",
+            (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE))(quad, drawStyle)
 
 
 def gluQuadricOrientation(quad, orientation):
     """GLU_OUTSIDE or GLU_INSIDE; else GLU_INVALID_ENUM."""
-    _setter("orientation", (GLU_OUTSIDE, GLU_INSIDE))(quad, orientation)
+    _setter("gluQuadricOrientation", "orientation", (GLU_OUTSIDE, GLU_INSIDE))(quad, orientation)
 
 
 def gluQuadricTexture(quad, textureCoords):
     """Switch texture-coordinate generation on or off."""
-    quad.texture = bool(textureCoords)
+    _quadric("gluQuadricTexture", quad).texture = bool(textureCoords)
 
 
 # --- batch emission --------------------------------------------------------------------
@@ -295,12 +335,17 @@ def _nan_rows(n):
 @recordable
 def gluCylinder(quad, base, top, height, slices, stacks):
     """Cylinder (cone) along +z from radius ``base`` at z = 0 to ``top`` at z = height."""
-    base, top, height = float(base), float(top), float(height)
-    slices, stacks = int(slices), int(stacks)
+    op = "gluCylinder"
+    _quadric(op, quad)
+    base, top = V.number(op, "base", base), V.number(op, "top", top)
+    height = V.number(op, "height", height)
+    slices, stacks = _count(op, "slices", slices), _count(op, "stacks", stacks)
     if slices >= _CACHE_SIZE:
         slices = _CACHE_SIZE - 1
     if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
         return _error(quad, GLU_INVALID_VALUE)
+    if not _affordable(op, quad, 2 * (stacks + 1) * (slices + 1), stacks + slices + 2):
+        return
     delta = f32(base - top)
     length = f32(math.sqrt(float(f32(delta * delta)) + height * height))
     if length == 0.0:
@@ -402,18 +447,26 @@ def gluCylinder(quad, base, top, height, slices, stacks):
 @recordable
 def gluDisk(quad, inner, outer, slices, loops):
     """Disk in the z = 0 plane between radii ``inner`` and ``outer``."""
-    gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0)
+    _disk("gluDisk", quad, inner, outer, slices, loops, 0.0, 360.0)
 
 
 @recordable
 def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
     """Disk sector from ``start`` degrees (from +y towards +x) over ``sweep`` degrees."""
-    inner, outer, start, sweep = float(inner), float(outer), float(start), float(sweep)
-    slices, loops = int(slices), int(loops)
+    _disk("gluPartialDisk", quad, inner, outer, slices, loops, start, sweep)
+
+
+def _disk(op, quad, inner, outer, slices, loops, start, sweep):
+    _quadric(op, quad)
+    inner, outer = V.number(op, "inner", inner), V.number(op, "outer", outer)
+    start, sweep = V.number(op, "start", start), V.number(op, "sweep", sweep)
+    slices, loops = _count(op, "slices", slices), _count(op, "loops", loops)
     if slices >= _CACHE_SIZE:
         slices = _CACHE_SIZE - 1
     if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
         return _error(quad, GLU_INVALID_VALUE)
+    if not _affordable(op, quad, 2 * (loops + 1) * (slices + 2), loops + slices + 4):
+        return
     if sweep < -360.0:
         sweep = 360.0                    # quad.c, sic
     if sweep > 360.0:
@@ -421,7 +474,7 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
     if sweep < 0:
         start += sweep
         sweep = -sweep
-    em = _begin("gluPartialDisk")
+    em = _begin(op)
     if em is None:
         return
     full = sweep == 360.0
@@ -523,14 +576,18 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
 @recordable
 def gluSphere(quad, radius, slices, stacks):
     """Sphere of ``radius`` about the origin, poles on the z axis (stack 0 at +z)."""
-    radius = float(radius)
-    slices, stacks = int(slices), int(stacks)
+    op = "gluSphere"
+    _quadric(op, quad)
+    radius = V.number(op, "radius", radius)
+    slices, stacks = _count(op, "slices", slices), _count(op, "stacks", stacks)
     if slices >= _CACHE_SIZE:
         slices = _CACHE_SIZE - 1
     if stacks >= _CACHE_SIZE:
         stacks = _CACHE_SIZE - 1
     if slices < 2 or stacks < 1 or radius < 0.0:
         return _error(quad, GLU_INVALID_VALUE)
+    if not _affordable(op, quad, 2 * (stacks + 1) * (slices + 1), stacks + slices + 2):
+        return
     em = _begin("gluSphere")
     if em is None:
         return

@@ -39,62 +39,97 @@ def _real(x, name):
         raise TypeError(f"{name} expects a number, got {x!r}") from None
 
 
-def _int(x, name):
-    try:
-        return int(x)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} expects an integer, got {x!r}") from None
+def _int(x, name, arg="slices"):
+    from ..errors import ArgumentValueError
+    from ..gl import _check as V
+    n = V.integer(name, arg, x, "an integer (GLint)")
+    if not V.GLINT_MIN <= n <= V.GLINT_MAX:
+        raise ArgumentValueError(name, arg, x, "an integer within GLint (-2**31 .. 2**31 - 1)")
+    return n
+
+
+def _affordable(op, a, b) -> bool:
+    """The memory budget of a parametric shape with a x b vertices (freeglut mallocs them;
+    texgl reports GL_OUT_OF_MEMORY over texgl.config.MAX_ALLOCATION instead of exiting)."""
+    from ..gl import _check as V
+    verts = (abs(a) + 1) * (abs(b) + 2) * 2
+    return V.fits(op, (a, b), verts * V.VERTEX_BYTES + (abs(a) + abs(b)) * V.SEGMENT_BYTES,
+                  f"a shape of {verts} vertices")
 
 
 # --- shapes --------------------------------------------------------------------------
 
 def glutSolidSphere(radius, slices, stacks):
     """Sphere of ``radius`` about the origin, poles on the z axis (freeglut fghSphere)."""
-    draw(shapes.sphere(_real(radius, "glutSolidSphere"), _int(slices, "glutSolidSphere"),
-                       _int(stacks, "glutSolidSphere"), False), "glutSolidSphere")
+    slices, stacks = _int(slices, "glutSolidSphere", "slices"), _int(stacks, "glutSolidSphere", "stacks")
+    if not _affordable("glutSolidSphere", slices, stacks):
+        return
+    draw(shapes.sphere(_real(radius, "glutSolidSphere"), _int(slices, "glutSolidSphere", "slices"),
+                       _int(stacks, "glutSolidSphere", "stacks"), False), "glutSolidSphere")
 
 
 def glutWireSphere(radius, slices, stacks):
-    draw(shapes.sphere(_real(radius, "glutWireSphere"), _int(slices, "glutWireSphere"),
-                       _int(stacks, "glutWireSphere"), True), "glutWireSphere")
+    slices, stacks = _int(slices, "glutWireSphere", "slices"), _int(stacks, "glutWireSphere", "stacks")
+    if not _affordable("glutWireSphere", slices, stacks):
+        return
+    draw(shapes.sphere(_real(radius, "glutWireSphere"), _int(slices, "glutWireSphere", "slices"),
+                       _int(stacks, "glutWireSphere", "stacks"), True), "glutWireSphere")
 
 
 def glutSolidCone(base, height, slices, stacks):
     """Cone with its base disk (radius ``base``) at z = 0 and apex at z = ``height``."""
+    slices, stacks = _int(slices, "glutSolidCone", "slices"), _int(stacks, "glutSolidCone", "stacks")
+    if not _affordable("glutSolidCone", slices, stacks):
+        return
     draw(shapes.cone(_real(base, "glutSolidCone"), _real(height, "glutSolidCone"),
-                     _int(slices, "glutSolidCone"), _int(stacks, "glutSolidCone"), False),
+                     _int(slices, "glutSolidCone", "slices"), _int(stacks, "glutSolidCone", "stacks"), False),
          "glutSolidCone")
 
 
 def glutWireCone(base, height, slices, stacks):
+    slices, stacks = _int(slices, "glutWireCone", "slices"), _int(stacks, "glutWireCone", "stacks")
+    if not _affordable("glutWireCone", slices, stacks):
+        return
     draw(shapes.cone(_real(base, "glutWireCone"), _real(height, "glutWireCone"),
-                     _int(slices, "glutWireCone"), _int(stacks, "glutWireCone"), True),
+                     _int(slices, "glutWireCone", "slices"), _int(stacks, "glutWireCone", "stacks"), True),
          "glutWireCone")
 
 
 def glutSolidCylinder(radius, height, slices, stacks):
     """Closed cylinder from z = 0 to z = ``height`` (freeglut extension)."""
+    slices, stacks = _int(slices, "glutSolidCylinder", "slices"), _int(stacks, "glutSolidCylinder", "stacks")
+    if not _affordable("glutSolidCylinder", slices, stacks):
+        return
     draw(shapes.cylinder(_real(radius, "glutSolidCylinder"), _real(height, "glutSolidCylinder"),
-                         _int(slices, "glutSolidCylinder"), _int(stacks, "glutSolidCylinder"),
+                         _int(slices, "glutSolidCylinder", "slices"), _int(stacks, "glutSolidCylinder", "stacks"),
                          False), "glutSolidCylinder")
 
 
 def glutWireCylinder(radius, height, slices, stacks):
+    slices, stacks = _int(slices, "glutWireCylinder", "slices"), _int(stacks, "glutWireCylinder", "stacks")
+    if not _affordable("glutWireCylinder", slices, stacks):
+        return
     draw(shapes.cylinder(_real(radius, "glutWireCylinder"), _real(height, "glutWireCylinder"),
-                         _int(slices, "glutWireCylinder"), _int(stacks, "glutWireCylinder"),
+                         _int(slices, "glutWireCylinder", "slices"), _int(stacks, "glutWireCylinder", "stacks"),
                          True), "glutWireCylinder")
 
 
 def glutSolidTorus(innerRadius, outerRadius, nsides, rings):
     """Torus about the z axis: tube radius ``innerRadius``, ring radius ``outerRadius``."""
+    nsides, rings = _int(nsides, "glutSolidTorus", "nsides"), _int(rings, "glutSolidTorus", "rings")
+    if not _affordable("glutSolidTorus", nsides, rings):
+        return
     draw(shapes.torus(_real(innerRadius, "glutSolidTorus"), _real(outerRadius, "glutSolidTorus"),
-                      _int(nsides, "glutSolidTorus"), _int(rings, "glutSolidTorus"), False),
+                      _int(nsides, "glutSolidTorus", "nsides"), _int(rings, "glutSolidTorus", "rings"), False),
          "glutSolidTorus")
 
 
 def glutWireTorus(innerRadius, outerRadius, nsides, rings):
+    nsides, rings = _int(nsides, "glutWireTorus", "nsides"), _int(rings, "glutWireTorus", "rings")
+    if not _affordable("glutWireTorus", nsides, rings):
+        return
     draw(shapes.torus(_real(innerRadius, "glutWireTorus"), _real(outerRadius, "glutWireTorus"),
-                      _int(nsides, "glutWireTorus"), _int(rings, "glutWireTorus"), True),
+                      _int(nsides, "glutWireTorus", "nsides"), _int(rings, "glutWireTorus", "rings"), True),
          "glutWireTorus")
 
 
@@ -241,3 +276,21 @@ def _install_display_list_recording():
 
 
 _install_display_list_recording()
+
+
+# The main loop runs the program's callbacks: their exceptions are the program's
+# and pass unchanged, so those three are not guarded (the guard leaves errors
+# raised in user code alone anyway).
+_UNGUARDED = {"glutMainLoop", "glutMainLoopEvent", "glutCheckLoop"}
+
+
+def _install_guards():
+    import sys
+
+    from ..gl._guard import install
+    for mod in (window, fonts, sys.modules[__name__]):
+        install(mod, prefixes=("glut",),
+                names={n for n in vars(mod) if n.startswith("glut") and n not in _UNGUARDED})
+
+
+_install_guards()

@@ -392,8 +392,15 @@ def glutPositionWindow(x, y):
 def glutReshapeWindow(width, height):
     """Resize the current window's framebuffer (contents undefined) and post a reshape."""
     win = _window("glutReshapeWindow")
-    w, h = int(width), int(height)
+    from ..gl import _check as V
+    w = V.integer("glutReshapeWindow", "width", width)
+    h = V.integer("glutReshapeWindow", "height", height)
     if (w, h) == (win.width, win.height) or w <= 0 or h <= 0:
+        return
+    from ..context import BYTES_PER_PIXEL
+    if w > 16384 or h > 16384:
+        raise ValueError(f"glutReshapeWindow: window size must be 1..16384 per side, got {w}x{h}")
+    if not V.fits("glutReshapeWindow", (w, h), w * h * BYTES_PER_PIXEL, f"a {w}x{h} window"):
         return
     from ..pipeline.framebuffer import Framebuffer
     win.context.framebuffer = Framebuffer(w, h)

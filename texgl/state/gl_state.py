@@ -242,6 +242,7 @@ class GLState:
         self.buffers = BufferState()
         self.raster_pos = RasterPosState()
         self.error = 0                    # first unreported GL error (spec 2.5)
+        self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd
         self.batch: ImmediateBatch | None = None   # not None between glBegin/glEnd
         self.hints = {}
         # Capabilities accepted and stored whose stages come in later issues.

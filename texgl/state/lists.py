@@ -49,8 +49,11 @@ class ListState:
     Attributes
     ----------
     lists : dict int -> tuple of Op
-        Defined lists; names reserved by glGenLists map to an empty tuple
-        (Mesa inserts empty lists, so glIsList is true for them).
+        Defined lists.
+    reserved : list of [first, last]
+        Disjoint, ascending ranges of names reserved by glGenLists (Mesa
+        inserts empty lists, so glIsList is true for them).  Ranges, not one
+        entry per name, so reserving any number of names is O(1).
     max_name : int
         Largest name ever used: glGenLists returns names above it (Mesa's
         ``_mesa_HashFindFreeKeyBlock`` works from the hash's MaxKey, which
@@ -76,6 +79,7 @@ class ListState:
 
     def __init__(self):
         self.lists: dict[int, tuple] = {}
+        self.reserved: list[list[int]] = []
         self.max_name = 0
         self.base = 0
         self.building: list | None = None
@@ -90,14 +94,30 @@ class ListState:
         return self.building is not None
 
     def gen_names(self, n: int) -> int:
-        """Reserve ``n`` consecutive unused names; return the first (0 when n == 0)."""
-        if n <= 0:
-            return 0
+        """Reserve ``n`` consecutive unused names; return the first.
+
+        0 when n == 0 or when n names are not available below 2**32 (spec 5.4:
+        "if range contiguous names are not available, zero is returned").
+        """
         first = self.max_name + 1
-        for name in range(first, first + n):
-            self.lists[name] = ()
-        self.max_name = first + n - 1
+        if n <= 0 or first + n - 1 > 0xFFFFFFFF:
+            return 0
+        last = first + n - 1
+        if self.reserved and self.reserved[-1][1] == first - 1:
+            self.reserved[-1][1] = last
+        else:
+            self.reserved.append([first, last])
+        self.max_name = last
         return first
+
+    def is_name(self, name: int) -> bool:
+        """glIsList: a defined list or a name reserved by glGenLists."""
+        if name in self.lists:
+            return True
+        for a, b in self.reserved:
+            if a <= name <= b:
+                return True
+        return False
 
     def store(self, name: int, ops) -> None:
         """Define (or replace) list ``name``."""
@@ -113,6 +133,13 @@ class ListState:
             doomed = [n for n in self.lists if first <= n < last]
         for n in doomed:
             del self.lists[n]
+        kept = []
+        for a, b in self.reserved:
+            if a < first:
+                kept.append([a, min(b, first - 1)])
+            if b >= last:
+                kept.append([max(a, last), b])
+        self.reserved = kept
 
 
 def list_state(st) -> ListState:

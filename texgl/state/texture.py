@@ -358,7 +358,8 @@ class TextureState:
     objects : dict int -> TextureObject
         Named objects created by glBindTexture.
     reserved : set of int
-        Names returned by glGenTextures and not deleted.
+        Names bound with glBindTexture and not deleted (glGenTextures keeps
+        only the largest name it handed out, so any count costs O(1)).
     defaults : dict TextureTarget -> TextureObject
         The default textures (name 0) of each target.
     proxies : dict TextureTarget -> TextureObject
@@ -372,6 +373,7 @@ class TextureState:
         self.active_unit = 0
         self.objects: dict[int, TextureObject] = {}
         self.reserved: set[int] = set()
+        self._high = 0            # largest name glGenTextures has handed out
 
     @property
     def unit(self) -> TextureUnit:
@@ -381,13 +383,19 @@ class TextureState:
         """The texture bound to ``target`` on the active unit."""
         return self.unit.bindings[TextureTarget(target)]
 
-    def gen_names(self, n: int) -> list:
-        """n unused names (like Mesa's _mesa_HashFindFreeKeyBlock: after the largest used)."""
-        used = self.reserved | set(self.objects)
-        start = max(used) + 1 if used else 1
-        names = list(range(start, start + n))
-        self.reserved.update(names)
-        return names
+    def gen_names(self, n: int):
+        """n unused names (like Mesa's _mesa_HashFindFreeKeyBlock: after the largest used).
+
+        Returns a ``range`` (O(1) whatever ``n``: generated names are not stored
+        one by one, only the largest name handed out), or None when fewer than
+        ``n`` names are left below 2**32.
+        """
+        start = max(self._high, max(self.reserved, default=0), max(self.objects, default=0)) + 1
+        if start + n - 1 > 0xFFFFFFFF:
+            return None
+        if n > 0:
+            self._high = start + n - 1
+        return range(start, start + n)
 
     def delete(self, name: int) -> None:
         """Delete texture ``name``: unbind it from every unit (to the default), forget it."""
