@@ -159,8 +159,27 @@ def _bound(fn, args, kwargs):
     return out
 
 
+def _deliberate(exc: BaseException) -> bool:
+    """Whether texgl code raised ``exc`` with a ``raise`` statement (its message is
+    meant for the user) rather than a conversion such as ``int(None)`` failing."""
+    import linecache
+    tb = exc.__traceback__
+    if tb is None:
+        return False
+    while tb.tb_next is not None:
+        tb = tb.tb_next
+    line = linecache.getline(tb.tb_frame.f_code.co_filename, tb.tb_lineno).strip()
+    return line.startswith("raise ")
+
+
 def translate(fname: str, fn, args, kwargs, exc: BaseException) -> Exception:
     """The named TypeError/ValueError for ``exc`` raised by ``fname(*args, **kwargs)``."""
+    if type(exc) in (TypeError, ValueError) and _deliberate(exc):
+        msg = str(exc)
+        if not msg.startswith(fname):
+            msg = f"{fname}: {msg}"
+        cls = ArgumentTypeError if isinstance(exc, TypeError) else ArgumentValueError
+        return cls(fname, None, None, message=msg)
     bound = _bound(getattr(fn, "__wrapped__", fn), args, kwargs)
     detail = f"{type(exc).__name__}: {exc}" if not isinstance(exc, KeyError) else \
         f"KeyError {exc}"
