@@ -4,11 +4,20 @@ Keyword strings instead of enums, NumPy arrays in and out, and errors that
 name the valid choices.  It drives the same core as ``texgl.GL`` (each method
 is a few GL calls), so everything it draws is exactly what the GL would.
 
+It never draws a silently different image:
+
+* a mipmap filter ('linear_mipmap_linear', ...) builds the mipmaps
+  (``glGenerateMipmap``) unless told ``mipmaps=False``, which is then an
+  error instead of an incomplete (white) texture;
+* integer images of any width are normalised by their type's range (uint8
+  by 255, uint16 by 65535, int16 by 32767, ... as the GL converts them);
+* a Texture belongs to the Renderer that made it; another Renderer rejects it;
+* every bad argument is a TypeError or ValueError naming the method, the
+  argument and the valid choices (:func:`choices` lists them by kind).
+
 Examples
 --------
->>> import os
-
-import numpy as np
+>>> import numpy as np
 >>> from texgl import api
 >>> r = api.Renderer(64, 64)
 >>> checker = (np.indices((8, 8)).sum(0) % 2 * 255).astype(np.uint8)
@@ -55,19 +64,66 @@ _BY_COMPONENTS = {1: "luminance", 2: "luminance_alpha", 3: "rgb", 4: "rgba"}
 
 
 def choices(kind: str) -> list[str]:
-    """The valid keyword strings of ``kind`` ('wrap', 'filter', 'env', 'format',
-    'primitive', 'blend', 'compare', 'capability')."""
+    """The valid keyword strings of ``kind``.
+
+    Parameters
+    ----------
+    kind : {'wrap', 'filter', 'env', 'format', 'primitive', 'blend', 'compare', 'capability'}
+
+    Raises
+    ------
+    ValueError
+        For another kind (the message lists the kinds).
+    """
+    if not isinstance(kind, str):
+        raise TypeError(f"choices: kind must be a string, one of {', '.join(_KINDS)}; "
+                        f"got {type(kind).__name__}")
+    if kind not in _KINDS:
+        raise ValueError(f"choices: unknown kind {kind!r}; the kinds are {', '.join(_KINDS)}")
     return sorted(_KINDS[kind])
 
 
-def _pick(kind: str, value) -> int:
+def _pick(kind: str, value, where: str = "texgl.api", arg: str | None = None) -> int:
     table = _KINDS[kind]
+    arg = arg or kind
     if not isinstance(value, str):
-        raise TypeError(f"{kind} must be a string, one of {', '.join(sorted(table))}")
+        raise TypeError(f"{where}: {arg} must be a string, one of {', '.join(sorted(table))}; "
+                        f"got {type(value).__name__} {value!r}")
     key = value.strip().lower().replace("-", "_").replace(" ", "_")
     if key not in table:
-        raise ValueError(f"unknown {kind} {value!r}; valid choices are {', '.join(sorted(table))}")
+        raise ValueError(f"{where}: unknown {arg} {value!r}; valid choices are "
+                         f"{', '.join(sorted(table))}")
     return table[key]
+
+
+_MIPMAP_FILTERS = {"nearest_mipmap_nearest", "linear_mipmap_nearest", "nearest_mipmap_linear",
+                   "linear_mipmap_linear"}
+
+
+def _key(value) -> str:
+    return value.strip().lower().replace("-", "_").replace(" ", "_")
+
+
+def _numeric(where: str, arg: str, value, shape_text: str) -> np.ndarray:
+    """``value`` as a float32 array, or a TypeError naming the argument."""
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"{where}: {arg} must be numbers shaped {shape_text} ({e})") from None
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"{where}: {arg} must be numbers shaped {shape_text}, "
+                        f"got an array of {a.dtype}")
+    return a.astype(np.float32)
+
+
+def _check_renderer(where: str, texture, renderer) -> None:
+    if not isinstance(texture, Texture):
+        raise TypeError(f"{where}: texture must be a Texture made by Renderer.texture() "
+                        f"(or None), got {type(texture).__name__} {texture!r}")
+    if texture.renderer is not renderer:
+        raise ValueError(f"{where}: {texture!r} belongs to another Renderer; each Renderer "
+                         "has its own textures (upload the image again with this one's "
+                         "texture())")
 
 
 _KINDS = {"wrap": _WRAPS, "filter": _FILTERS, "env": _ENV_MODES, "format": _FORMATS,
@@ -92,6 +148,7 @@ class Texture:
         self.renderer = renderer
         self.name = int(name)
         self.width, self.height, self.format = width, height, format
+        self.mipmapped = False
 
     def _bind(self):
         self.renderer.context.make_current()
@@ -100,30 +157,56 @@ class Texture:
     def set_wrap(self, s: str = "repeat", t: str | None = None) -> "Texture":
         """Wrap modes for s and t ('repeat', 'clamp', 'clamp_to_edge', 'clamp_to_border',
         'mirrored_repeat'); ``t`` defaults to ``s``."""
-        ws, wt = _pick("wrap", s), _pick("wrap", s if t is None else t)
+        ws = _pick("wrap", s, "Texture.set_wrap", "s")
+        wt = _pick("wrap", s if t is None else t, "Texture.set_wrap", "t")
         self._bind()
         _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_WRAP_S, ws)
         _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_WRAP_T, wt)
         return self
 
-    def set_filter(self, min: str = "linear", mag: str | None = None) -> "Texture":
+    def set_filter(self, min: str = "linear", mag: str | None = None, *,
+                   mipmaps: bool | None = None) -> "Texture":
         """Minification and magnification filters; ``mag`` defaults to the
-        non-mipmap part of ``min``."""
-        mn = _pick("filter", min)
+        non-mipmap part of ``min``.
+
+        A mipmap ``min`` filter needs mipmaps: unless ``mipmaps=False`` they are
+        generated now (:meth:`generate_mipmaps`) if the texture has none;
+        with ``mipmaps=False`` and none present it is a ValueError (the GL
+        would silently turn texturing off for an incomplete texture).
+        """
+        where = "Texture.set_filter"
+        mn = _pick("filter", min, where, "min")
         if mag is None:
-            mag = "linear" if min.startswith("linear") else "nearest"
-        mg = _pick("filter", mag)
-        if mag not in ("nearest", "linear"):
-            raise ValueError(f"mag filter must be 'nearest' or 'linear', not {mag!r}")
+            mag = "linear" if _key(min).startswith("linear") else "nearest"
+        mg = _pick("filter", mag, where, "mag")
+        if _key(mag) not in ("nearest", "linear"):
+            raise ValueError(f"{where}: mag must be 'nearest' or 'linear' (magnification "
+                             f"has no mipmaps), not {mag!r}")
+        if mipmaps not in (None, True, False):
+            raise TypeError(f"{where}: mipmaps must be True, False or None, got {mipmaps!r}")
+        if _key(min) in _MIPMAP_FILTERS and not self.mipmapped:
+            if mipmaps is False:
+                raise ValueError(f"{where}: min filter {min!r} samples mipmaps and this texture "
+                                 "has none: pass mipmaps=True (or leave it out) to build them, "
+                                 "or use 'nearest' or 'linear'")
+            self.generate_mipmaps()
         self._bind()
         _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_MIN_FILTER, mn)
         _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_MAG_FILTER, mg)
         return self
 
+    def generate_mipmaps(self) -> "Texture":
+        """Build every mipmap level from level 0 (``glGenerateMipmap``, softpipe's filter)."""
+        self._bind()
+        _gl.glGenerateMipmap(_gl.GL_TEXTURE_2D)
+        self.mipmapped = True
+        return self
+
     def set_border_color(self, rgba) -> "Texture":
         """The border colour (4 floats in [0, 1]) used by 'clamp' and 'clamp_to_border'."""
+        color = _vec4(rgba, "Texture.set_border_color", "rgba")
         self._bind()
-        _gl.glTexParameterfv(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_BORDER_COLOR, _vec4(rgba))
+        _gl.glTexParameterfv(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_BORDER_COLOR, color)
         return self
 
     @property
@@ -154,11 +237,43 @@ class Texture:
         return f"<texgl.api.Texture {self.name}: {self.width}x{self.height} {self.format}>"
 
 
-def _vec4(v) -> list[float]:
-    a = np.asarray(v, dtype=np.float64).reshape(-1)
+def _vec4(v, where: str = "texgl.api", arg: str = "color") -> list[float]:
+    """An RGB or RGBA colour as 4 floats (alpha 1 when not given)."""
+    try:
+        a = np.asarray(v, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise TypeError(f"{where}: {arg} must be 3 or 4 numbers (RGB or RGBA), "
+                        f"got {type(v).__name__} {v!r}") from None
     if a.size not in (3, 4):
-        raise ValueError(f"expected 3 or 4 colour components, got {a.size}")
-    return list(a) + [1.0] * (4 - a.size)
+        raise ValueError(f"{where}: {arg} must be 3 or 4 numbers (RGB or RGBA), got {a.size}")
+    return [float(x) for x in a] + [1.0] * (4 - a.size)
+
+
+def _gl_pixels(where: str, image, arr: np.ndarray):
+    """(data, GL type) for an image array: integer types normalised by their range."""
+    kind, size = arr.dtype.kind, arr.dtype.itemsize
+    if kind == "b":
+        return np.ascontiguousarray(arr, np.uint8) * np.uint8(255), _gl.GL_UNSIGNED_BYTE
+    if kind == "f":
+        return np.ascontiguousarray(arr, np.float32), _gl.GL_FLOAT
+    if not isinstance(image, np.ndarray):
+        # Plain nested lists of ints are 8-bit values, as everywhere else (not int64's range).
+        if arr.size and (arr.min() < 0 or arr.max() > 255):
+            raise ValueError(f"{where}: a list image of integers holds 0..255 values, got "
+                             f"{arr.min()}..{arr.max()}; pass a numpy array with an explicit "
+                             "dtype (uint16, float32, ...) for other ranges")
+        return np.ascontiguousarray(arr, np.uint8), _gl.GL_UNSIGNED_BYTE
+    gltypes = {("u", 1): _gl.GL_UNSIGNED_BYTE, ("i", 1): _gl.GL_BYTE,
+               ("u", 2): _gl.GL_UNSIGNED_SHORT, ("i", 2): _gl.GL_SHORT,
+               ("u", 4): _gl.GL_UNSIGNED_INT, ("i", 4): _gl.GL_INT}
+    gltype = gltypes.get((kind, size))
+    if gltype is not None:
+        # The GL normalises: c / (2**bits - 1) unsigned, c / (2**(bits-1) - 1) signed.
+        return np.ascontiguousarray(arr, arr.dtype.newbyteorder("=")), gltype
+    # 64-bit integers: no GL type; normalise by the type's range the same way.
+    info = np.iinfo(arr.dtype)
+    return np.ascontiguousarray(np.clip(arr.astype(np.float64) / float(info.max), 0.0, 1.0),
+                                np.float32), _gl.GL_FLOAT
 
 
 class Renderer:
@@ -174,9 +289,16 @@ class Renderer:
     """
 
     def __init__(self, width: int, height: int, projection: str = "ortho"):
-        self.context = Context(width, height)
+        for arg, v in (("width", width), ("height", height)):
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+                raise TypeError(f"Renderer: {arg} must be an integer 1..16384, "
+                                f"got {type(v).__name__} {v!r}")
+            if not 1 <= int(v) <= 16384:
+                raise ValueError(f"Renderer: {arg} must be an integer 1..16384, got {v}")
         if projection not in ("ortho", "perspective"):
-            raise ValueError("projection must be 'ortho' or 'perspective'")
+            raise ValueError(f"Renderer: projection must be 'ortho' or 'perspective', "
+                             f"got {projection!r}")
+        self.context = Context(width, height)
         _gl.glMatrixMode(_gl.GL_PROJECTION)
         _gl.glLoadIdentity()
         if projection == "perspective":
@@ -189,89 +311,129 @@ class Renderer:
 
     def clear(self, color=(0.0, 0.0, 0.0, 1.0), depth: float | None = 1.0) -> None:
         """Clear the colour buffer to ``color`` and, unless None, the depth buffer."""
+        rgba = _vec4(color, "Renderer.clear", "color")
+        if depth is not None and (isinstance(depth, bool) or not isinstance(
+                depth, (int, float, np.integer, np.floating))):
+            raise TypeError(f"Renderer.clear: depth must be a number in [0, 1] or None, "
+                            f"got {type(depth).__name__} {depth!r}")
         self._use()
-        _gl.glClearColor(*_vec4(color))
+        _gl.glClearColor(*rgba)
         mask = _gl.GL_COLOR_BUFFER_BIT
         if depth is not None:
-            _gl.glClearDepth(depth)
+            _gl.glClearDepth(float(depth))
             mask |= _gl.GL_DEPTH_BUFFER_BIT
         _gl.glClear(mask)
 
     def enable(self, *capabilities: str) -> None:
         """Enable capabilities: 'depth_test', 'blend', 'alpha_test', 'scissor_test',
         'cull_face', 'fog', 'stencil_test'."""
+        caps = [_pick("capability", c, "Renderer.enable") for c in capabilities]
         self._use()
-        for c in capabilities:
-            _gl.glEnable(_pick("capability", c))
+        for c in caps:
+            _gl.glEnable(c)
 
     def disable(self, *capabilities: str) -> None:
         """Disable capabilities (see :meth:`enable`)."""
+        caps = [_pick("capability", c, "Renderer.disable") for c in capabilities]
         self._use()
-        for c in capabilities:
-            _gl.glDisable(_pick("capability", c))
+        for c in caps:
+            _gl.glDisable(c)
 
     def blend(self, src: str = "src_alpha", dst: str = "one_minus_src_alpha") -> None:
         """Enable blending with factors such as 'src_alpha', 'one_minus_src_alpha', 'zero'."""
-        s, d = _pick("blend", src), _pick("blend", dst)
+        s = _pick("blend", src, "Renderer.blend", "src")
+        d = _pick("blend", dst, "Renderer.blend", "dst")
         self._use()
         _gl.glBlendFunc(s, d)
         _gl.glEnable(_gl.GL_BLEND)
 
     def depth(self, func: str = "less", write: bool = True) -> None:
         """Enable the depth test with ``func`` ('less', 'lequal', ...)."""
-        f = _pick("compare", func)
+        f = _pick("compare", func, "Renderer.depth", "func")
         self._use()
         _gl.glDepthFunc(f)
         _gl.glDepthMask(bool(write))
         _gl.glEnable(_gl.GL_DEPTH_TEST)
 
     def texture(self, image, *, format: str | None = None, wrap: str = "repeat",
-                filter: str = "linear", border_color=None) -> Texture:
+                filter: str = "linear", border_color=None, mipmaps: bool | None = None) -> Texture:
         """Upload ``image`` as a 2D texture.
 
         Parameters
         ----------
         image : array_like, shape (h, w) or (h, w, c), or a path
-            uint8 (0..255) or float (0..1) texels, top row first (as images are
-            stored on disk); c in 1..4.  A str or path is read with
-            :func:`texgl.imagefile.read_image` (PPM/PGM, SGI .rgb, PNG).
+            Texels, top row first (as images are stored on disk); c in 1..4.
+            Floats are 0..1; integer arrays are normalised by their type's
+            range (uint8 / 255, uint16 / 65535, int16 / 32767 with negatives
+            clamped to 0, ..., also for 64-bit types); bool is 0 or 1; a
+            nested list of ints holds 0..255 values.  A str or path is read
+            with :func:`texgl.imagefile.read_image` (PPM/PGM, SGI .rgb, PNG).
         format : str, optional
             Base internal format: 'alpha', 'luminance', 'luminance_alpha',
             'intensity', 'rgb', 'rgba'.  By default from the number of channels.
         wrap, filter : str
             As :meth:`Texture.set_wrap` and :meth:`Texture.set_filter`.
         border_color : sequence of float, optional
+        mipmaps : bool, optional
+            Build the mipmap levels (``glGenerateMipmap``).  Default: when the
+            filter needs them.  ``False`` with a mipmap filter is a ValueError.
         """
+        where = "Renderer.texture"
         if isinstance(image, (str, os.PathLike)):
             from .imagefile import read_image
             image = read_image(image)
-        arr = np.asarray(image)
+        if image is None:
+            raise TypeError(f"{where}: image must be an array shaped (h, w) or (h, w, c), or a "
+                            "path, got None")
+        try:
+            arr = np.asarray(image)
+        except (TypeError, ValueError) as e:
+            raise TypeError(f"{where}: image must be an array shaped (h, w) or (h, w, c) ({e})") \
+                from None
+        if arr.dtype.kind not in "buif":
+            raise TypeError(f"{where}: image must be numeric (uint8, uint16, float, ...), got "
+                            f"dtype {arr.dtype}")
         if arr.ndim == 2:
             arr = arr[:, :, None]
         if arr.ndim != 3 or not 1 <= arr.shape[2] <= 4:
-            raise ValueError(f"image must have shape (h, w) or (h, w, c) with c in 1..4, got {np.shape(image)}")
-        if arr.dtype.kind not in "uif":
-            raise TypeError(f"image must be numeric, got dtype {arr.dtype}")
+            raise ValueError(f"{where}: image must have shape (h, w) or (h, w, c) with c in "
+                             f"1..4, got {np.shape(image)}")
+        if arr.shape[0] == 0 or arr.shape[1] == 0:
+            raise ValueError(f"{where}: image has no texels (shape {arr.shape})")
         comps = arr.shape[2]
-        fmt = format or _BY_COMPONENTS[comps]
-        internal = _pick("format", fmt)
+        if format is not None and not isinstance(format, str):
+            raise TypeError(f"{where}: format must be a string, one of "
+                            f"{', '.join(sorted(_FORMATS))}; got {type(format).__name__}")
+        fmt = _key(format) if format is not None else _BY_COMPONENTS[comps]
+        internal = _pick("format", fmt, where)
+        _pick("filter", filter, where, "filter")
+        _pick("wrap", wrap, where, "wrap")
+        if mipmaps not in (None, True, False):
+            raise TypeError(f"{where}: mipmaps must be True, False or None, got {mipmaps!r}")
+        needs = _key(filter) in _MIPMAP_FILTERS
+        if needs and mipmaps is False:
+            raise ValueError(f"{where}: filter {filter!r} samples mipmaps: pass mipmaps=True (or "
+                             "leave it out), or use 'nearest' or 'linear'")
+        color = None if border_color is None else _vec4(border_color, where, "border_color")
         client = {1: ("alpha" if fmt == "alpha" else "luminance"), 2: "luminance_alpha",
                   3: "rgb", 4: "rgba"}[comps]
-        data = arr[::-1]               # GL's first row is the bottom one
-        if arr.dtype.kind == "f":
-            data, gltype = np.ascontiguousarray(data, np.float32), _gl.GL_FLOAT
-        else:
-            data, gltype = np.ascontiguousarray(np.clip(data, 0, 255), np.uint8), _gl.GL_UNSIGNED_BYTE
+        data, gltype = _gl_pixels(where, image, arr[::-1])      # GL's first row is the bottom one
         self._use()
         name = int(_gl.glGenTextures(1))
         _gl.glBindTexture(_gl.GL_TEXTURE_2D, name)
         _gl.glPixelStorei(_gl.GL_UNPACK_ALIGNMENT, 1)
-        _gl.glTexImage2D(_gl.GL_TEXTURE_2D, 0, internal, arr.shape[1], arr.shape[0], 0,
-                         getattr(_gl, "GL_" + client.upper()), gltype, data)
+        try:
+            _gl.glTexImage2D(_gl.GL_TEXTURE_2D, 0, internal, arr.shape[1], arr.shape[0], 0,
+                             getattr(_gl, "GL_" + client.upper()), gltype, data)
+        except Exception:
+            _gl.glDeleteTextures([name])
+            raise
         tex = Texture(self, name, arr.shape[1], arr.shape[0], fmt)
+        if mipmaps or needs:
+            tex.generate_mipmaps()
         tex.set_wrap(wrap).set_filter(filter)
-        if border_color is not None:
-            tex.set_border_color(border_color)
+        if color is not None:
+            tex.set_border_color(color)
         return tex
 
     def draw(self, primitive: str, vertices, *, colors=None, texcoords=None, indices=None,
@@ -281,29 +443,55 @@ class Renderer:
         Parameters
         ----------
         colors : array_like (n, 3 or 4), optional
+            One RGB or RGBA colour per vertex.
         texcoords : array_like (n, 1..4), optional
         indices : array_like of int, optional
-            Draw these elements instead of all vertices in order.
+            Draw these elements (each in 0 .. n - 1) instead of all vertices in order.
         texture : Texture, optional
-            Texture to apply, combined with the colour by ``env`` ('replace',
-            'modulate', 'decal', 'blend', 'add'; 'blend' uses ``env_color``).
+            A texture of *this* renderer, combined with the colour by ``env``
+            ('replace', 'modulate', 'decal', 'blend', 'add'; 'blend' uses ``env_color``).
         """
-        mode = _pick("primitive", primitive)
-        v = np.asarray(vertices, np.float32)
+        where = "Renderer.draw"
+        mode = _pick("primitive", primitive, where, "primitive")
+        v = _numeric(where, "vertices", vertices, "(n, 2..4)")
         if v.ndim != 2 or not 2 <= v.shape[1] <= 4:
-            raise ValueError(f"vertices must have shape (n, 2..4), got {v.shape}")
-        envmode = _pick("env", env)
+            raise ValueError(f"{where}: vertices must have shape (n, 2..4), got {v.shape}")
+        n = v.shape[0]
+        envmode = _pick("env", env, where, "env")
+        c = t = idx = None
+        if colors is not None:
+            c = _numeric(where, "colors", colors, f"({n}, 3 or 4)")
+            if c.ndim != 2 or c.shape[0] != n or c.shape[1] not in (3, 4):
+                raise ValueError(f"{where}: colors must have shape ({n}, 3) or ({n}, 4) -- one "
+                                 f"RGB or RGBA colour per vertex -- got {c.shape}")
+        if texcoords is not None:
+            t = _numeric(where, "texcoords", texcoords, f"({n}, 1..4)")
+            if t.ndim != 2 or t.shape[0] != n or not 1 <= t.shape[1] <= 4:
+                raise ValueError(f"{where}: texcoords must have shape ({n}, 1..4), got {t.shape}")
+        if indices is not None:
+            try:
+                raw = np.asarray(indices)
+            except (TypeError, ValueError):
+                raise TypeError(f"{where}: indices must be integers in 0..{n - 1}") from None
+            if raw.dtype.kind == "f" and raw.size and not np.all(np.isfinite(raw) & (raw == np.round(raw))):
+                raise TypeError(f"{where}: indices must be integers in 0..{n - 1}, got "
+                                "non-integral values")
+            if raw.size and raw.dtype.kind not in "biuf":
+                raise TypeError(f"{where}: indices must be integers in 0..{n - 1}, got dtype "
+                                f"{raw.dtype}")
+            raw = raw.reshape(-1)
+            if raw.size and (raw.min() < 0 or raw.max() > n - 1):
+                raise ValueError(f"{where}: indices must be in 0..{n - 1} (there are {n} "
+                                 f"vertices), got {raw.min()}..{raw.max()}")
+            idx = raw.astype(np.uint32)
+        if texture is not None:
+            _check_renderer(where, texture, self)
+        ec = None if env_color is None else _vec4(env_color, where, "env_color")
         self._use()
         arrays = [(_gl.GL_VERTEX_ARRAY, lambda: _gl.glVertexPointer(v.shape[1], _gl.GL_FLOAT, 0, v))]
-        if colors is not None:
-            c = np.asarray(colors, np.float32)
-            if c.shape[0] != v.shape[0] or c.shape[1] not in (3, 4):
-                raise ValueError(f"colors must have shape ({v.shape[0]}, 3 or 4), got {c.shape}")
+        if c is not None:
             arrays.append((_gl.GL_COLOR_ARRAY, lambda: _gl.glColorPointer(c.shape[1], _gl.GL_FLOAT, 0, c)))
-        if texcoords is not None:
-            t = np.asarray(texcoords, np.float32)
-            if t.ndim != 2 or t.shape[0] != v.shape[0] or not 1 <= t.shape[1] <= 4:
-                raise ValueError(f"texcoords must have shape ({v.shape[0]}, 1..4), got {t.shape}")
+        if t is not None:
             arrays.append((_gl.GL_TEXTURE_COORD_ARRAY, lambda: _gl.glTexCoordPointer(t.shape[1], _gl.GL_FLOAT, 0, t)))
         for cap, setup in arrays:
             setup()
@@ -311,14 +499,13 @@ class Renderer:
         if texture is not None:
             _gl.glBindTexture(_gl.GL_TEXTURE_2D, texture.name)
             _gl.glTexEnvi(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_MODE, envmode)
-            if env_color is not None:
-                _gl.glTexEnvfv(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_COLOR, _vec4(env_color))
+            if ec is not None:
+                _gl.glTexEnvfv(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_COLOR, ec)
             _gl.glEnable(_gl.GL_TEXTURE_2D)
         try:
-            if indices is None:
-                _gl.glDrawArrays(mode, 0, v.shape[0])
+            if idx is None:
+                _gl.glDrawArrays(mode, 0, n)
             else:
-                idx = np.asarray(indices, np.uint32).reshape(-1)
                 _gl.glDrawElements(mode, idx.size, _gl.GL_UNSIGNED_INT, idx)
         finally:
             for cap, _ in arrays:
@@ -333,3 +520,19 @@ class Renderer:
     def save(self, path) -> None:
         """Write the framebuffer as a PNG."""
         self.context.save(path)
+
+
+def _install_guards() -> None:
+    """Methods go through texgl's entry-point guard too: no raw Python error escapes."""
+    import types
+
+    from .gl._guard import guard
+    for cls in (Renderer, Texture):
+        for name, fn in list(vars(cls).items()):
+            if isinstance(fn, types.FunctionType) and (not name.startswith("_") or name == "__init__"):
+                label = cls.__name__ if name == "__init__" else f"{cls.__name__}.{name}"
+                setattr(cls, name, guard(fn, label))
+    globals()["choices"] = guard(choices, "choices")
+
+
+_install_guards()
