@@ -1,0 +1,168 @@
+"""Threads and determinism (issue 13).
+
+* Each thread has its own current context (GL: a context is current *in a
+  thread*); a new thread starts with none.
+* Contexts drawing in several threads at once do not disturb each other:
+  every thread's image equals the same scene rendered alone.
+* Rendering is deterministic: every registry scene is bit-identical with
+  Numba's thread pool at 1 and at 2 threads, and when rendered twice in a
+  row.  (The tile-size variant belongs with the tiled renderer.)
+"""
+
+from __future__ import annotations
+
+import threading
+
+import numpy as np
+import pytest
+
+import texgl
+from texgl import GL, GLU
+from texgl.errors import GLError, NoContextError
+from texgl.scenes import REGISTRY, render_texgl
+
+
+def test_each_thread_has_its_own_current_context():
+    main = texgl.Context(4, 4)
+    seen = {}
+
+    def worker():
+        try:
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        except NoContextError:
+            seen["none"] = True
+        mine = texgl.Context(2, 2)
+        seen["current"] = mine.is_current
+        GL.glClearColor(1, 0, 0, 1)
+
+    t = threading.Thread(target=worker)
+    t.start()
+    t.join()
+    assert seen == {"none": True, "current": True}
+    assert main.is_current                                   # untouched by the worker
+    assert GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE).tolist() == [0, 0, 0, 0]
+
+
+def _scene(seed: int, size: int = 48):
+    """A textured, lit, blended little scene whose image depends on ``seed``."""
+    rng = np.random.default_rng(seed)
+    GL.glClearColor(*rng.random(3), 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GLU.gluPerspective(50, 1, 0.5, 10)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GLU.gluLookAt(0, 0, 3, 0, 0, 0, 0, 1, 0)
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    img = (rng.random((16, 16, 4)) * 255).astype(np.uint8)
+    GLU.gluBuild2DMipmaps(GL.GL_TEXTURE_2D, GL.GL_RGBA, 16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR_MIPMAP_LINEAR)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glRotatef(float(rng.random() * 90), 1, 1, 0)
+    q = GLU.gluNewQuadric()
+    GLU.gluQuadricTexture(q, True)
+    GLU.gluSphere(q, 1.0, 12, 8)
+    GL.glDisable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for _ in range(6):
+        GL.glColor4f(*rng.random(4))
+        GL.glTexCoord2f(*rng.random(2))
+        GL.glVertex3f(*(rng.random(3) * 2 - 1))
+    GL.glEnd()
+    GL.glFinish()
+
+
+def _render_alone(seed):
+    ctx = texgl.Context(48, 48)
+    for _ in range(2):                          # what each thread does, without company
+        _scene(seed)
+    return ctx.image()
+
+
+def test_contexts_in_several_threads_do_not_disturb_each_other():
+    seeds = [1, 2, 3, 4]
+    expected = {s: _render_alone(s) for s in seeds}
+    results, errors = {}, []
+    barrier = threading.Barrier(len(seeds))
+
+    def worker(seed):
+        try:
+            ctx = texgl.Context(48, 48)
+            barrier.wait()
+            for _ in range(2):                  # interleave as much as the GIL lets us
+                _scene(seed)
+            results[seed] = ctx.image()
+        except Exception as e:                 # noqa: BLE001 - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=worker, args=(s,)) for s in seeds]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    for s in seeds:
+        assert np.array_equal(results[s], expected[s]), f"thread {s} differs from its solo render"
+
+
+def test_error_checking_of_one_thread_does_not_silence_another():
+    # GLU's internal GL calls run with errors recorded, not raised -- per thread.
+    from texgl.gl import _context as C
+    texgl.Context(4, 4)
+    inside, outside = threading.Event(), threading.Event()
+    caught = {}
+
+    def quiet_thread():
+        texgl.Context(4, 4)
+        with C.quiet():
+            inside.set()
+            outside.wait(5)
+
+    t = threading.Thread(target=quiet_thread)
+    t.start()
+    inside.wait(5)
+    try:
+        GL.glEnable(0x1234)
+    except GLError as e:
+        caught["err"] = e.err
+    outside.set()
+    t.join()
+    assert caught == {"err": 0x0500}
+
+
+# --- determinism ------------------------------------------------------------------------------
+
+def _numba_threads():
+    import numba
+    return numba.config.NUMBA_NUM_THREADS
+
+
+@pytest.fixture(scope="module")
+def renders():
+    """Every registry scene at 1 thread, at 2 threads, and at 2 threads again."""
+    import numba
+    saved = numba.get_num_threads()
+    out = {}
+    try:
+        for threads in (1, min(2, _numba_threads()), min(2, _numba_threads())):
+            numba.set_num_threads(threads)
+            key = len(out)
+            out[key] = {name: render_texgl(sc) for name, sc in REGISTRY.items()}
+    finally:
+        numba.set_num_threads(saved)
+    return out
+
+
+def test_every_scene_is_bit_identical_with_1_and_2_threads(renders):
+    differ = [n for n in REGISTRY if not np.array_equal(renders[0][n], renders[1][n])]
+    assert not differ, f"differ between 1 and 2 Numba threads: {differ}"
+
+
+def test_every_scene_is_bit_identical_when_rendered_twice(renders):
+    differ = [n for n in REGISTRY if not np.array_equal(renders[1][n], renders[2][n])]
+    assert not differ, f"differ between two runs: {differ}"
