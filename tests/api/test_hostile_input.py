@@ -100,6 +100,14 @@ def test_read_pixels_with_a_huge_pack_row_length(ctx, budget):
     assert e.value.err == GL_OUT_OF_MEMORY
 
 
+def test_get_tex_image_with_a_huge_pack_row_length(ctx, budget):
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 4, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, None)
+    GL.glPixelStorei(GL.GL_PACK_ROW_LENGTH, 2 ** 31 - 1)
+    with pytest.raises(GLError) as e:
+        GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, GL.GL_FLOAT)
+    assert e.value.err == GL_OUT_OF_MEMORY
+
+
 def test_draw_arrays_with_a_count_beyond_glsizei(ctx):
     fails_cleanly(ctx, lambda: GL.glDrawArrays(GL.GL_POINTS, 0, 1 << 31), GL_INVALID_VALUE)
     t0 = time.perf_counter()

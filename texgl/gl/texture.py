@@ -750,6 +750,10 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         buf = np.zeros(0, np.uint8)
         return shape_result(buf, fmt, ptype, dims, outputType)
     store = pixel_stores(st).pack
+    nbytes = PT.required_bytes(fmt, ptype, img.width, img.height, img.depth, store) + \
+        img.width * img.height * img.depth * V.PIXEL_BYTES
+    if not V.fits(op, args, nbytes, "the packed image (GL_PACK_* state)"):
+        return None
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = np.ascontiguousarray(img.texels[..., 0:1])
     else:
