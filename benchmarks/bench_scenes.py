@@ -353,3 +353,85 @@ def glu_sphere_128_512(GL, GLU, state):
     """512x512 gluSphere, 128 slices x 128 stacks, lit, textured with a trilinear mip chain."""
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
     GLU.gluSphere(state["quad"], 1.5, 128, 128)
+
+
+# -- issue 8: many small draws and the 1024-pixel versions --------------------------------
+
+def _setup_many_quads(GL, GLU):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0.0, 40.0, 0.0, 40.0, -1.0, 1.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    make_texture(GL, checker(16, 16, 4, (250, 240, 220, 255), (60, 80, 140, 255)), filt=GL.GL_LINEAR)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glClearColor(0.1, 0.1, 0.1, 1.0)
+    return None
+
+
+@bench(512, 512, _setup_many_quads)
+def many_quads_1600_512(GL, GLU, state):
+    """512x512, 1,600 textured quads, each its own glBegin/glEnd inside a push, translate, rotate and pop."""
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    for i in range(40):
+        for j in range(40):
+            GL.glPushMatrix()
+            GL.glTranslatef(i + 0.5, j + 0.5, 0.0)
+            GL.glRotatef(7.0 * (i + j), 0.0, 0.0, 1.0)
+            GL.glColor3f(0.5 + 0.0125 * i, 0.5 + 0.0125 * j, 0.8)
+            GL.glBegin(GL.GL_QUADS)
+            GL.glTexCoord2f(0.0, 0.0); GL.glVertex2f(-0.4, -0.4)
+            GL.glTexCoord2f(1.0, 0.0); GL.glVertex2f(0.4, -0.4)
+            GL.glTexCoord2f(1.0, 1.0); GL.glVertex2f(0.4, 0.4)
+            GL.glTexCoord2f(0.0, 1.0); GL.glVertex2f(-0.4, 0.4)
+            GL.glEnd()
+            GL.glPopMatrix()
+
+
+def _setup_spheres(GL, GLU):
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, 1.0, 1.0, 40.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -16.0)
+    GL.glRotatef(-20.0, 1.0, 0.0, 0.0)
+    tex = checker(64, 64, 8, c0=(230, 200, 120), c1=(60, 90, 160))
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GLU.gluBuild2DMipmaps(GL.GL_TEXTURE_2D, GL.GL_RGB, 64, 64, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, tex)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR_MIPMAP_LINEAR)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    _lights(GL)
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    quad = GLU.gluNewQuadric()
+    GLU.gluQuadricTexture(quad, GL.GL_TRUE)
+    GLU.gluQuadricNormals(quad, GLU.GLU_SMOOTH)
+    return {"quad": quad}
+
+
+@bench(512, 512, _setup_spheres)
+def spheres_36_512(GL, GLU, state):
+    """512x512, 36 lit, textured (trilinear) gluSpheres of 24 slices x 16 stacks, one push/translate/pop each."""
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    for i in range(6):
+        for j in range(6):
+            GL.glPushMatrix()
+            GL.glTranslatef(2.2 * (i - 2.5), 2.2 * (j - 2.5), 0.0)
+            GL.glRotatef(30.0 * i + 15.0 * j, 0.3, 1.0, 0.0)
+            GLU.gluSphere(state["quad"], 0.9, 24, 16)
+            GL.glPopMatrix()
+
+
+@bench(1024, 1024, _setup_lightmap)
+def lightmap_1024(GL, GLU, state):
+    """1024x1024 perspective room, brick pass then a blended (ZERO, SRC_COLOR) light-map pass under LEQUAL."""
+    lightmap_512(GL, GLU, state)
+
+
+@bench(1024, 1024, _setup_glu_sphere)
+def glu_sphere_128_1024(GL, GLU, state):
+    """1024x1024 gluSphere, 128 slices x 128 stacks, lit, textured with a trilinear mip chain."""
+    glu_sphere_128_512(GL, GLU, state)
