@@ -25,6 +25,10 @@ Conformance target is softpipe, i.e. Mesa's gallium draw module:
   survive only if their outcode is zero.  The per-edge interpolation rule
   and the edge-flag rules are described in ``texgl/pipeline/kernels/clip.py``.
 
+The front end runs these rules in kernels/primitives.py (and, for the
+triangles that straddle a plane, kernels/clip.py); the functions here run
+the same kernels on their own.
+
 Mesa does all of this in float32; we use float64 clip coordinates (the
 pipeline's convention), so created vertices agree with Mesa's to within
 float32 rounding and a vertex within float32 rounding of a plane may fall on
@@ -43,7 +47,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .kernels.clip import clip_triangle_polygons
+from .kernels import primitives as K
 
 #: The six view-volume planes in Mesa's outcode/clipping order (spec 2.12).
 VIEW_VOLUME_PLANES = np.array(
@@ -62,29 +66,31 @@ MAX_USER_PLANES = 6
 
 
 def _prepare(clip, planes):
-    """Planes, signed distances, outcodes and the "unusable vertex" mask."""
+    """Contiguous clip coordinates and all planes (the view volume's, then the user's)."""
     clip = np.ascontiguousarray(clip, np.float64)
     if clip.ndim != 2 or clip.shape[1] != 4:
         raise ValueError(f"clip must have shape (n, 4), got {clip.shape}")
     if planes is None or len(planes) == 0:
-        all_planes = VIEW_VOLUME_PLANES
-    else:
-        planes = np.asarray(planes, np.float64).reshape(-1, 4)
-        if planes.shape[0] > MAX_USER_PLANES:
-            raise ValueError(f"at most {MAX_USER_PLANES} user clip planes, got {planes.shape[0]}")
-        all_planes = np.ascontiguousarray(np.vstack([VIEW_VOLUME_PLANES, planes]))
-    # Element-wise and left to right, like Mesa's dot4, so the kernel's own
-    # distances for new vertices are computed the same way (no BLAS, no FMA).
-    with np.errstate(invalid="ignore", over="ignore"):
-        dist = (clip[:, 0:1] * all_planes[:, 0] + clip[:, 1:2] * all_planes[:, 1]
-                + clip[:, 2:3] * all_planes[:, 2] + clip[:, 3:4] * all_planes[:, 3])
-        outside = ~(dist >= 0.0)
-    bits = np.left_shift(np.int64(1), np.arange(all_planes.shape[0], dtype=np.int64))
-    outcode = (outside * bits).sum(axis=1, dtype=np.int64) if len(clip) else np.zeros(0, np.int64)
-    # Non-finite input, or the clip-space origin passing every test (w = 0
-    # inside is only possible there), cannot be given a window position.
-    unusable = ~np.isfinite(clip).all(axis=1) | ((clip[:, 3] <= 0.0) & (outcode == 0))
-    return clip, all_planes, np.ascontiguousarray(dist), outcode, unusable
+        return clip, VIEW_VOLUME_PLANES
+    planes = np.asarray(planes, np.float64).reshape(-1, 4)
+    if planes.shape[0] > MAX_USER_PLANES:
+        raise ValueError(f"at most {MAX_USER_PLANES} user clip planes, got {planes.shape[0]}")
+    return clip, np.ascontiguousarray(np.vstack([VIEW_VOLUME_PLANES, planes]))
+
+
+def _used_vertices(n, clip2, attrs2, prims):
+    """Keep only the created vertices the primitives refer to (a vertex made by one
+    plane may be cut away by a later one); input vertices keep their indices."""
+    if clip2.shape[0] == n:
+        return clip2, attrs2, prims
+    created = prims >= n
+    used = np.zeros(clip2.shape[0] - n, np.bool_)
+    used[prims[created] - n] = True
+    remap = np.cumsum(used) - 1
+    prims = prims.copy()
+    prims[created] = n + remap[prims[created] - n]
+    keep = np.concatenate([np.ones(n, np.bool_), used])
+    return clip2[keep], attrs2[keep], prims
 
 
 def _as_attrs(attrs, n):
@@ -138,54 +144,22 @@ def clip_triangles(clip, attrs, tris, planes=None, edge_flags=None) -> tuple:
         along a view-volume plane are hidden and edges along a user plane are
         shown (Mesa, following NVIDIA); fan diagonals are hidden.
     """
-    clip, all_planes, dist, outcode, unusable = _prepare(clip, planes)
+    clip, all_planes = _prepare(clip, planes)
     n = clip.shape[0]
     attrs = _as_attrs(attrs, n)
-    tris = np.ascontiguousarray(tris, np.int32).reshape(-1, 3)
+    tris = np.ascontiguousarray(tris, np.int64).reshape(-1, 3)
     m = tris.shape[0]
     if edge_flags is None:
         edge_flags = np.ones((m, 3), np.bool_)
     else:
         edge_flags = np.ascontiguousarray(edge_flags, np.bool_).reshape(m, 3)
-
-    codes = outcode[tris]
-    any_out = codes[:, 0] | codes[:, 1] | codes[:, 2]
-    all_out = codes[:, 0] & codes[:, 1] & codes[:, 2]
-    usable = ~unusable[tris].any(axis=1)
-    # Fast path: inside every plane.  Trivial reject: all outside one plane.
-    inside = (any_out == 0) & usable
-    straddle = (any_out != 0) & (all_out == 0) & usable
-
-    if not straddle.any():
-        if inside.all():
-            return clip, attrs, tris, np.arange(m, dtype=np.int32), edge_flags
-        keep = np.flatnonzero(inside)
-        return clip, attrs, tris[keep], keep.astype(np.int32), edge_flags[keep]
-
-    cand = np.flatnonzero(straddle).astype(np.int64)
-    new_clip, new_attrs, ktris, ksrc, kedges = clip_triangle_polygons(
-        clip, attrs, dist, tris, cand, any_out[cand].astype(np.int64),
-        all_planes, edge_flags, VIEW_VOLUME_PLANES.shape[0])
-
-    # Keep only the created vertices the output refers to (a vertex made by
-    # one plane may be cut away by a later one).
-    created = ktris >= n
-    used = np.zeros(new_clip.shape[0], np.bool_)
-    used[ktris[created] - n] = True
-    remap = np.cumsum(used) - 1
-    ktris = ktris.copy()
-    ktris[created] = n + remap[ktris[created] - n]
-    clip2 = np.vstack([clip, new_clip[used]])
-    attrs2 = np.vstack([attrs, new_attrs[used]])
-
-    # Merge pass-through and clipped triangles back into primitive order; the
-    # stable sort keeps each clipped triangle's fan in emission order.
-    keep = np.flatnonzero(inside)
-    src = np.concatenate([keep, ksrc])
-    order = np.argsort(src, kind="stable")
-    tris2 = np.concatenate([tris[keep].astype(np.int64), ktris])[order].astype(np.int32)
-    flags2 = np.concatenate([edge_flags[keep], kedges])[order]
-    return clip2, attrs2, tris2, src[order].astype(np.int32), flags2
+    with np.errstate(all="ignore"):
+        clip2, attrs2, tris2, flags2, src = K.clip_triangles(clip, attrs, tris, edge_flags,
+                                                              all_planes)
+    if clip2.shape[0] == n:
+        clip2, attrs2 = clip, attrs
+    clip2, attrs2, tris2 = _used_vertices(n, clip2, attrs2, tris2)
+    return clip2, attrs2, tris2.astype(np.int32), src.astype(np.int32), flags2
 
 
 def clip_lines(clip, attrs, lines, planes=None) -> tuple:
@@ -218,74 +192,15 @@ def clip_lines(clip, attrs, lines, planes=None) -> tuple:
     src : ndarray of int32, shape (m2,)
         Input segment of each output segment.
     """
-    clip, _, dist, outcode, unusable = _prepare(clip, planes)
+    clip, all_planes = _prepare(clip, planes)
     n = clip.shape[0]
     attrs = _as_attrs(attrs, n)
-    lines = np.ascontiguousarray(lines, np.int32).reshape(-1, 2)
-    m = lines.shape[0]
-
-    c0 = outcode[lines[:, 0]]
-    c1 = outcode[lines[:, 1]]
-    usable = ~(unusable[lines[:, 0]] | unusable[lines[:, 1]])
-    inside = ((c0 | c1) == 0) & usable
-    straddle = ((c0 | c1) != 0) & ((c0 & c1) == 0) & usable
-    if not straddle.any():
-        if inside.all():
-            return clip, attrs, lines, np.arange(m, dtype=np.int32)
-        keep = np.flatnonzero(inside)
-        return clip, attrs, lines[keep], keep.astype(np.int32)
-
-    cand = np.flatnonzero(straddle)
-    i0 = lines[cand, 0]
-    i1 = lines[cand, 1]
-    d0 = dist[i0]
-    d1 = dist[i1]
-    # Within a straddling segment no plane has both endpoints outside, so the
-    # denominators below are non-zero wherever they are used.
-    out0 = d0 < 0.0
-    out1 = d1 < 0.0
-    t0 = np.where(out0, d0 / np.where(out0, d0 - d1, 1.0), 0.0).max(axis=1)
-    t1 = np.where(out1, d1 / np.where(out1, d1 - d0, 1.0), 0.0).max(axis=1)
-    move0 = c0[cand] != 0
-    move1 = c1[cand] != 0
-    p0 = clip[i0] + t0[:, None] * (clip[i1] - clip[i0])
-    p1 = clip[i1] + t1[:, None] * (clip[i0] - clip[i1])
-    survive = (t0 + t1 < 1.0)
-    # Same guard as for triangles: no kept endpoint may have w <= 0.
-    survive &= np.where(move0, p0[:, 3], clip[i0, 3]) > 0.0
-    survive &= np.where(move1, p1[:, 3], clip[i1, 3]) > 0.0
-
-    a0 = attrs[i0].astype(np.float64)
-    a1 = attrs[i1].astype(np.float64)
-    q0 = (a0 + t0[:, None] * (a1 - a0)).astype(np.float32)
-    q1 = (a1 + t1[:, None] * (a0 - a1)).astype(np.float32)
-
-    # New vertices in segment order, start point before end point.
-    new0 = survive & move0
-    new1 = survive & move1
-    slot0 = np.zeros(cand.size, np.int64)
-    slot1 = np.zeros(cand.size, np.int64)
-    counts = new0.astype(np.int64) + new1
-    first = np.cumsum(counts) - counts
-    slot0[new0] = first[new0]
-    slot1[new1] = first[new1] + new0[new1]
-    nnew = int(counts.sum())
-    new_clip = np.empty((nnew, 4), np.float64)
-    new_attrs = np.empty((nnew, attrs.shape[1]), np.float32)
-    new_clip[slot0[new0]] = p0[new0]
-    new_clip[slot1[new1]] = p1[new1]
-    new_attrs[slot0[new0]] = q0[new0]
-    new_attrs[slot1[new1]] = q1[new1]
-
-    lines_c = np.stack([np.where(move0, n + slot0, i0), np.where(move1, n + slot1, i1)], axis=1)
-    keep_mask = inside.copy()
-    keep_mask[cand[survive]] = True
-    out = lines.astype(np.int64)
-    out[cand] = lines_c
-    keep = np.flatnonzero(keep_mask)
-    clip2 = np.vstack([clip, new_clip])
-    attrs2 = np.vstack([attrs, new_attrs])
-    return clip2, attrs2, out[keep].astype(np.int32), keep.astype(np.int32)
+    lines = np.ascontiguousarray(lines, np.int64).reshape(-1, 2)
+    with np.errstate(all="ignore"):
+        clip2, attrs2, lines2, src = K.clip_lines(clip, attrs, lines, all_planes)
+    if clip2.shape[0] == n:
+        clip2, attrs2 = clip, attrs
+    return clip2, attrs2, lines2.astype(np.int32), src.astype(np.int32)
 
 
 def clip_points(clip, points, planes=None) -> np.ndarray:
@@ -308,7 +223,9 @@ def clip_points(clip, points, planes=None) -> np.ndarray:
         Wide points are clipped by their centre, as in softpipe (no guard band
         for points: ``clip_point`` in draw_pipe_clip.c).
     """
-    _, _, _, outcode, unusable = _prepare(clip, planes)
+    clip, all_planes = _prepare(clip, planes)
     points = np.ascontiguousarray(points, np.int32).reshape(-1)
+    with np.errstate(all="ignore"):
+        _, outcode, unusable = K.outcodes(clip, all_planes)
     keep = (outcode[points] == 0) & ~unusable[points]
     return points[keep]

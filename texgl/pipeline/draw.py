@@ -17,15 +17,17 @@ import numpy as np
 
 from . import clip as clipping
 from . import fog as fogging
-from . import fragment_ops, primitive, rasterize, texgen, texture_sample
+from . import fragment_ops, texgen, texture_sample
 from . import lighting as lighting_stage
 from .fragments import VaryingLayout
+from .kernels import frontend as FE
 from .kernels import layout as L
-from .kernels import setup as S
+from .kernels import primitives as PR
+from .kernels import vertex as VX
 from .linalg import safe_inverse
-from .modes import Face, PolygonMode, Primitive, ShadeModel, TextureTarget, Winding
+from .modes import Face, PolygonMode, ShadeModel, TextureTarget, Winding
 from .scene import BackendState
-from .vertex import VertexRecord, transform_points, viewport_transform
+from .vertex import VertexRecord
 
 
 @dataclass
@@ -78,65 +80,109 @@ class DrawParams:
     _backend: object = field(default=None, repr=False)   # BackendState, made on first use
 
 
-def draw_batch(fb, mode: Primitive, positions: np.ndarray, records: np.ndarray,
-               params: DrawParams, assembly: primitive.Assembly | None = None) -> None:
-    """Run ``positions`` (float64 (n, 4)) and ``records`` through the pipeline.
+def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.ndarray,
+               params: DrawParams) -> None:
+    """Run a batch through the front end and record its primitives in the frame.
 
-    ``assembly`` replaces the decomposition of ``mode`` when the batch joins
-    several primitives (see :func:`texgl.state.draw.draw_segments`).
+    Parameters
+    ----------
+    fb : Framebuffer
+    kind : int
+        0 points, 1 lines, 2 triangles (every segment of the batch is one kind).
+    modes, starts : ndarray of int64
+        Segment i is glBegin mode ``modes[i]`` over vertices starts[i]..starts[i+1].
+    positions : ndarray of float64, shape (n, 4)
+        Object coordinates.
+    records : ndarray of float32, shape (n, VertexRecord.WIDTH)
+        Per-vertex attributes.
+    params : DrawParams
     """
-    n = positions.shape[0]
-    asm = primitive.assemble(mode, n) if assembly is None else assembly
-    if not (len(asm.triangles) or len(asm.lines) or len(asm.points)):
+    c = front_end_constants(params)
+    with np.errstate(all="ignore"):
+        win, attrs, tris, lines, points, runs = FE.process(
+            kind, modes, starts, positions, records, *c)
+    counts = runs[:, 2]
+    if not counts.any():
         return
-    # Vertex stage (spec 2.11): eye and clip coordinates.
-    eye = transform_points(params.modelview, positions)
-    clip = transform_points(params.projection, eye)
-    attrs, back = _varyings(records, eye, params, positions)
-    planes = _clip_planes(params)
-    if len(asm.triangles):
-        _draw_triangles(fb, clip, attrs, asm, planes, params, back)
-    elif len(asm.lines):
-        _draw_lines(fb, clip, attrs, asm.lines, planes, params)
-    else:
-        _draw_points(fb, clip, attrs, asm.points, planes, params)
+    prims = int(counts[runs[:, 0] == PR.RUN_FILL].sum() + counts[runs[:, 0] == PR.RUN_POINTS].sum()
+                + counts[runs[:, 0] == PR.RUN_LINES].sum() * (2 if params.line_width > 1.0 else 1))
+    k = attrs.shape[1]
+    scene = fb.scene
+    scene.reserve(prims, prims * 3 * (k + 2))
+    row = scene.state_row(backend_state(params, fb))
+    flat = _flat_columns(k, params)
+    n, words = FE.record(win, attrs, flat, tris, lines, points, runs, float(params.line_width),
+                         float(params.point_size), params.fb_height, fb.width, _KIND_CODES, row,
+                         scene.n, scene.n_planes, scene.kind, scene.state, scene.geom, scene.info,
+                         scene.box, scene.planes)
+    scene.commit(n, words)
 
 
-# --- vertex attributes -------------------------------------------------------
+_KIND_CODES = np.array([L.TRIANGLE, L.LINE, L.POINT], np.int64)
+_NO_UNITS = (np.zeros(0, np.int64), np.zeros((0, 4), np.int64), np.zeros((0, 4, 4)),
+             np.zeros((0, 4, 4)), np.zeros((0, 4, 4)))
 
-def _varyings(records, eye, params, positions=None):
-    """Per-vertex varyings in VaryingLayout: colours, fog coordinate, texcoords.
 
-    Returns ``(attrs, back)``: ``back`` is None or, with two-sided lighting,
-    float32 (n, 8) back primary and secondary colours (spec 2.14.1).
+def front_end_constants(params: DrawParams) -> tuple:
+    """The per-draw constants of kernels/frontend.process, after its vertex arrays.
+
+    Everything about a light or a texgen plane that does not depend on the
+    vertex is computed here, with the same NumPy expressions the stage
+    functions use (pipeline/lighting.py, texgen.py), so the kernel's results
+    equal theirs.
     """
-    n = records.shape[0]
-    attrs = np.empty((n, VaryingLayout.width(len(params.units))), np.float32)
-    back = None
-    if params.lighting is not None:
-        lit = lighting_stage.light_vertices(params.lighting, eye, records[:, VertexRecord.NORMAL],
-                                            records[:, VertexRecord.COLOR], params.modelview)
-        attrs[:, VaryingLayout.COLOR] = lit.primary
-        attrs[:, VaryingLayout.SECONDARY] = lit.secondary
-        if lit.back_primary is not None:
-            back = np.concatenate([lit.back_primary, lit.back_secondary], axis=1)
+    mv = np.ascontiguousarray(params.modelview, np.float64)
+    proj = np.ascontiguousarray(params.projection, np.float64)
+    lit = params.lighting
+    needs_normals = lit is not None or any(
+        u.texgen is not None and u.texgen.needs_normals for u in params.units)
+    normalize = lit.normalize if lit is not None else any(
+        u.texgen is not None and u.texgen.normalize for u in params.units)
+    rescale_on = lit.rescale_normal if lit is not None else any(
+        u.texgen is not None and u.texgen.rescale_normal for u in params.units)
+    if needs_normals:
+        nm, rescale = lighting_stage._normal_matrix(mv)
+        nm3, rescale64 = texgen.normal_matrix(mv)
     else:
-        # Lighting off: the current colour, clamped (spec 2.14.6).
-        attrs[:, VaryingLayout.COLOR] = np.clip(records[:, VertexRecord.COLOR], 0.0, 1.0)
-        attrs[:, VaryingLayout.SECONDARY] = np.clip(records[:, VertexRecord.SECONDARY], 0.0, 1.0)
-    # Fog coordinate (spec 3.10): Mesa uses the eye-space |z| per vertex.
-    if params.fog is not None and params.fog.use_fog_coord:
-        attrs[:, VaryingLayout.FOG] = records[:, VertexRecord.FOG]
+        nm = np.eye(3, dtype=np.float32)
+        rescale = np.float32(1.0)
+        nm3 = np.eye(3)
+        rescale64 = 1.0
+    lights_f, lights_i, mats, ambient, lflags = lighting_stage.pack_lighting(lit)
+    lflags[VX.LG_NORMALIZE] = bool(normalize)
+    lflags[VX.LG_RESCALE] = bool(rescale_on) and not normalize
+    lflags[VX.LG_FOG_COORD] = params.fog is not None and params.fog.use_fog_coord
+    if params.units:
+        nu = len(params.units)
+        unit_cols = np.array([VertexRecord.texcoord(u.unit).start for u in params.units], np.int64)
+        modes = np.full((nu, 4), -1, np.int64)
+        obj = np.zeros((nu, 4, 4))
+        eye = np.zeros((nu, 4, 4))
+        for i, u in enumerate(params.units):
+            if u.texgen is not None:
+                modes[i] = [-1 if m is None else int(m) for m in u.texgen.modes]
+                obj[i] = u.texgen.object_planes
+                eye[i] = u.texgen.eye_planes
+        mats4 = np.ascontiguousarray(np.stack([np.asarray(u.matrix, np.float64)
+                                               for u in params.units]))
+        units = (unit_cols, modes, obj, eye, mats4)
     else:
-        attrs[:, VaryingLayout.FOG] = np.abs(eye[:, 2] / np.where(eye[:, 3] == 0, 1.0, eye[:, 3]))
-    for i, u in enumerate(params.units):
-        tc = records[:, VertexRecord.texcoord(u.unit)].astype(np.float64)
-        if u.texgen is not None:
-            # Texgen, then the texture matrix (spec 2.11.4).
-            tc = texgen.generate_texcoords(u.texgen, tc, positions, eye,
-                                           records[:, VertexRecord.NORMAL], params.modelview)
-        attrs[:, VaryingLayout.texcoord(i)] = transform_points(u.matrix, tc)   # spec 2.11.4
-    return attrs, back
+        units = _NO_UNITS
+    rflags = np.zeros(PR.RFLAGS, np.int64)
+    rflags[PR.RF_FLAT] = params.shade_model == ShadeModel.FLAT
+    if params.cull_face is not None:
+        rflags[PR.RF_CULL] = {Face.FRONT: 1, Face.BACK: 2, Face.FRONT_AND_BACK: 3}[params.cull_face]
+    rflags[PR.RF_CW] = params.front_face == Winding.CW
+    rflags[PR.RF_MODE_FRONT] = int(params.polygon_mode[0])
+    rflags[PR.RF_MODE_BACK] = int(params.polygon_mode[1])
+    user = _clip_planes(params)
+    planes = clipping.VIEW_VOLUME_PLANES if user is None else np.ascontiguousarray(
+        np.vstack([clipping.VIEW_VOLUME_PLANES, user]))
+    rflags[PR.RF_NPLANES] = planes.shape[0]
+    vp = np.asarray(params.viewport, np.float64)
+    dr = np.asarray(params.depth_range, np.float64)
+    return (mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats, ambient, lflags,
+            *units, rflags, planes, vp, dr)
 
 
 def _clip_planes(params):
@@ -163,143 +209,6 @@ def _flat_columns(k: int, params) -> np.ndarray:
         if u.sampler.target in (TextureTarget.TEXTURE_1D, TextureTarget.TEXTURE_2D):
             flat[VaryingLayout.texcoord(i).start + 2] = True      # r is not looked at
     return flat
-
-
-def _provoke(clip, attrs, prims, params, back_start=None):
-    """Flat shading: give every corner its own vertex carrying the provoking
-    (last) vertex's colours (spec 2.14.7), so clipping cannot lose them.
-    ``back_start``: first of 8 back-colour columns appended to ``attrs``."""
-    if params.shade_model != ShadeModel.FLAT:
-        return clip, attrs, prims
-    k = prims.shape[1]
-    flat_idx = prims.reshape(-1)
-    clip2 = clip[flat_idx]
-    attrs2 = attrs[flat_idx]
-    prov = attrs[prims[:, -1]]
-    cols = np.r_[np.arange(0, 8)]
-    if back_start is not None:
-        cols = np.r_[cols, np.arange(back_start, back_start + 8)]
-    attrs2[:, cols] = np.repeat(prov[:, cols], k, axis=0)
-    return clip2, attrs2, np.arange(flat_idx.size, dtype=np.int32).reshape(-1, k)
-
-
-# --- primitives ----------------------------------------------------------------
-
-def _draw_triangles(fb, clip, attrs, asm, planes, params, back=None):
-    base = attrs.shape[1]
-    if back is not None:
-        # Two-sided lighting: the back colours ride along through clipping.
-        attrs = np.concatenate([attrs, back], axis=1)
-    clip, attrs, tris = _provoke(clip, attrs, asm.triangles, params, base if back is not None else None)
-    clip2, attrs2, tris2, src, flags2 = clipping.clip_triangles(
-        clip, attrs, tris, planes, asm.edge_flags)
-    if len(tris2) == 0:
-        return
-    win = viewport_transform(clip2, params.viewport, params.depth_range)
-    # Facing from the window-space signed area (spec 2.14.1, eq. 2.6).
-    p0, p1, p2 = win[tris2[:, 0], :2], win[tris2[:, 1], :2], win[tris2[:, 2], :2]
-    area = (p1[:, 0] - p0[:, 0]) * (p2[:, 1] - p0[:, 1]) - (p2[:, 0] - p0[:, 0]) * (p1[:, 1] - p0[:, 1])
-    ccw = area > 0
-    front = ccw if params.front_face == Winding.CCW else ~ccw
-    keep = area != 0
-    if params.cull_face is not None:
-        if params.cull_face == Face.FRONT_AND_BACK:
-            return
-        keep &= ~front if params.cull_face == Face.FRONT else front
-    if back is not None:
-        win, attrs2, tris2 = _select_face_colors(win, attrs2, tris2, front, base)
-    flat = _flat_columns(attrs2.shape[1], params)
-    front_mode, back_mode = params.polygon_mode
-    if front_mode == back_mode:
-        groups_by_mode = [(keep, front_mode)]
-    else:
-        groups_by_mode = [(keep & front, front_mode), (keep & ~front, back_mode)]
-    for sel, mode in groups_by_mode:
-        if sel.any():
-            _setup_polygons(fb, win, attrs2, tris2[sel], flags2[sel], mode, flat, params)
-
-
-def _select_face_colors(win, attrs, tris, front, base):
-    """Two-sided lighting (spec 2.14.1): each triangle takes the front or the
-    back colours by its facing.  Corners are de-indexed first (as _provoke
-    does), since a vertex may be shared by front- and back-facing triangles;
-    the back-colour columns are dropped afterwards."""
-    idx = tris.reshape(-1)
-    win2 = win[idx]
-    attrs2 = attrs[idx]
-    back_corner = np.repeat(~front, tris.shape[1])
-    attrs2[back_corner, 0:8] = attrs2[back_corner, base:base + 8]
-    tris2 = np.arange(idx.size, dtype=tris.dtype).reshape(tris.shape)
-    return win2, np.ascontiguousarray(attrs2[:, :base]), tris2
-
-
-def _setup_polygons(fb, win, attrs, tris, flags, mode, flat, params):
-    """Polygon mode (spec 3.5.4): fill, outline the flagged edges, or the vertices.
-
-    Unfilled triangles emit their edges in the order of Mesa's unfilled stage
-    (draw_pipe_unfilled.c): v2-v0, v0-v1, v1-v2, triangle by triangle, and
-    their points v0, v1, v2; overlapping edges are then drawn in Mesa's order.
-    """
-    if mode == PolygonMode.FILL:
-        _record(fb, params, S.setup_triangles, len(tris), attrs.shape[1],
-                np.ascontiguousarray(win[tris][:, :, :2]), np.ascontiguousarray(tris, np.int32),
-                win, attrs, flat, L.TRIANGLE)
-    elif mode == PolygonMode.LINE:
-        edges = np.stack([tris[:, [2, 0]], tris[:, [0, 1]], tris[:, [1, 2]]], axis=1)   # (m, 3, 2)
-        drawn = flags[:, [2, 0, 1]]
-        _setup_lines(fb, win, attrs, edges[drawn].astype(np.int32), flat, params)
-    else:
-        _setup_points(fb, win, attrs, tris[flags].astype(np.int32), params)
-
-
-def _record(fb, params, kernel, count, k, *args):
-    """Run a set-up kernel (kernels/setup.py) into the pending frame."""
-    if count == 0:
-        return
-    scene = fb.scene
-    args = tuple(np.ascontiguousarray(a) if isinstance(a, np.ndarray) else a for a in args)
-    scene.reserve(count, count * 3 * (k + 2))
-    row = scene.state_row(backend_state(params, fb))
-    *lead, kind = args
-    n, words = kernel(*lead, params.fb_height, fb.width, kind, row, scene.n, scene.n_planes,
-                      scene.kind, scene.state, scene.geom, scene.info, scene.box, scene.planes)
-    scene.commit(n, words)
-
-
-def _setup_lines(fb, win, attrs, lines, flat, params):
-    win = np.ascontiguousarray(win, np.float64)
-    attrs = np.ascontiguousarray(attrs, np.float32)
-    lines = np.ascontiguousarray(lines, np.int32).reshape(-1, 2)
-    if float(params.line_width) > 1.0:
-        P, pv = rasterize._wide_line_quads(win, lines, params.line_width)
-        _record(fb, params, S.setup_triangles, len(P), attrs.shape[1], np.ascontiguousarray(P),
-                pv, win, attrs, flat, L.TRIANGLE)
-    else:
-        _record(fb, params, S.setup_lines, len(lines), attrs.shape[1], lines, win, attrs, flat,
-                L.LINE)
-
-
-def _setup_points(fb, win, attrs, points, params):
-    _record(fb, params, S.setup_points, len(points), np.asarray(attrs).shape[1],
-            np.ascontiguousarray(points, np.int32), np.ascontiguousarray(win, np.float64),
-            np.ascontiguousarray(attrs, np.float32), float(params.point_size), L.POINT)
-
-
-def _draw_lines(fb, clip, attrs, lines, planes, params):
-    clip, attrs, lines = _provoke(clip, attrs, lines, params)
-    clip2, attrs2, lines2, _ = clipping.clip_lines(clip, attrs, lines, planes)
-    if len(lines2) == 0:
-        return
-    win = viewport_transform(clip2, params.viewport, params.depth_range)
-    _setup_lines(fb, win, attrs2, lines2, _flat_columns(attrs2.shape[1], params), params)
-
-
-def _draw_points(fb, clip, attrs, points, planes, params):
-    kept = clipping.clip_points(clip, points, planes)
-    if len(kept) == 0:
-        return
-    win = viewport_transform(clip, params.viewport, params.depth_range)
-    _setup_points(fb, win, attrs, kept.astype(np.int32), params)
 
 
 # --- back-end state ------------------------------------------------------------------
@@ -378,17 +287,18 @@ def raster_position(position: np.ndarray, record: np.ndarray, params: DrawParams
     (colour after lighting, fog coordinate, texture coordinates after texgen and
     the texture matrix) are the raster colour, distance and texture coordinates.
     """
-    pos = np.asarray(position, np.float64).reshape(1, 4)
-    rec = np.asarray(record, np.float32).reshape(1, -1)
-    eye = transform_points(params.modelview, pos)
-    clip = transform_points(params.projection, eye)
-    attrs, _ = _varyings(rec, eye, params, pos)
+    pos = np.ascontiguousarray(np.asarray(position, np.float64).reshape(1, 4))
+    rec = np.ascontiguousarray(np.asarray(record, np.float32).reshape(1, -1))
     with np.errstate(all="ignore"):
-        kept = clipping.clip_points(clip, np.zeros(1, np.int32), _clip_planes(params))
-        if len(kept) == 0 or not np.isfinite(clip).all():
-            return False, None, attrs[0]
-        win = viewport_transform(clip, params.viewport, params.depth_range)[0]
-    return True, win, attrs[0]
+        win, attrs, _, _, points, _ = FE.process(0, _ONE_POINT, _ONE_POINT_STARTS, pos, rec,
+                                                 *front_end_constants(params))
+    if points.shape[0] == 0:
+        return False, None, attrs[0]
+    return True, win[0], attrs[0]
+
+
+_ONE_POINT = np.zeros(1, np.int64)
+_ONE_POINT_STARTS = np.array([0, 1], np.int64)
 
 
 def draw_pixel_fragments(fb, x, y, z, colors, raster_attrs, params: DrawParams) -> None:

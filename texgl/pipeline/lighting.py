@@ -32,7 +32,9 @@ Deliberate deviations, all edge cases: pow(0, 0) is 1 (the spec's value;
 gallivm's exp2(log2) form may give NaN there), and a zero normal under
 GL_NORMALIZE gives NaN terms, which the final clamp turns into 0.
 Arithmetic is float32 throughout, like Mesa's vertex shader, so values at a
-spot cone edge or at n.VP = 0 fall on the same side as Mesa's.
+spot cone edge or at n.VP = 0 fall on the same side as Mesa's.  The front
+end computes this per vertex in kernels/vertex.py; :func:`light_vertices`
+runs that kernel on its own.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .linalg import rows_times, safe_inverse
+from .linalg import safe_inverse
 
 _F = np.float32
 
@@ -135,6 +137,34 @@ class LitColors:
     back_secondary: np.ndarray | None = None
 
 
+def _normalize3(v):
+    v = np.asarray(v, _F)
+    with np.errstate(all="ignore"):
+        return (v / np.sqrt(np.dot(v, v))).astype(_F)
+
+
+def _records(n, normals=None, colors=None):
+    """The VertexRecord columns the lighting kernel reads (colour, normal)."""
+    from .kernels import vertex as V
+
+    rec = np.zeros((n, V.R_TEX0), _F)
+    if colors is not None:
+        rec[:, V.R_COLOR:V.R_COLOR + 4] = colors
+    if normals is not None:
+        rec[:, V.R_NORMAL:V.R_NORMAL + 3] = normals
+    return rec
+
+
+def _normal_matrix(modelview):
+    """The lighting's normal matrix (upper 3x3 of M^-1, float32) and GL_RESCALE_NORMAL's factor."""
+    inv = safe_inverse(modelview)
+    # f = 1 / sqrt(m31^2 + m32^2 + m33^2) of M^-1 (spec 2.11.3; Mesa
+    # update_modelview_scale, which also treats a tiny row as 1).
+    f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
+    rescale = _F(1.0 / np.sqrt(f if f >= 1e-12 else 1.0))
+    return np.ascontiguousarray(inv[:3, :3].astype(_F)), rescale
+
+
 def eye_normals(modelview: np.ndarray, normals: np.ndarray, normalize: bool = False,
                 rescale: bool = False) -> np.ndarray:
     """Eye-space normals (spec 2.11.3), float32 (n, 3).
@@ -151,96 +181,25 @@ def eye_normals(modelview: np.ndarray, normals: np.ndarray, normalize: bool = Fa
     Returns
     -------
     ndarray (n, 3) float32
-        n M^-1, normalised or rescaled as asked.
+        n M^-1 (row vector times the inverse; Mesa: inverse-transpose times
+        n), normalised or rescaled as asked.
     """
-    inv = safe_inverse(modelview)
-    # Row vector times the inverse: n' = n M^-1 (Mesa: inverse-transpose times n).
-    out = rows_times(np.asarray(normals, _F), inv[:3, :3].astype(_F)).astype(_F)
-    if normalize:
-        with np.errstate(all="ignore"):
-            out *= (1.0 / np.sqrt(np.einsum("ij,ij->i", out, out)))[:, None].astype(_F)
-    elif rescale:
-        # f = 1 / sqrt(m31^2 + m32^2 + m33^2) of M^-1 (spec 2.11.3; Mesa
-        # update_modelview_scale, which also treats a tiny row as 1).
-        f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
-        if f < 1e-12:
-            f = 1.0
-        out *= _F(1.0 / np.sqrt(f))
-    return out
+    from .kernels import vertex as V
 
-
-def _normalize_rows(v):
+    normals = np.asarray(normals, _F).reshape(-1, 3)
+    nm, f = _normal_matrix(np.asarray(modelview, np.float64))
+    flags = np.zeros(V.LFLAGS, np.int64)
+    flags[V.LG_NORMALIZE] = bool(normalize)
+    flags[V.LG_RESCALE] = bool(rescale)
     with np.errstate(all="ignore"):
-        return v * (1.0 / np.sqrt(np.einsum("ij,ij->i", v, v)))[:, None].astype(_F)
-
-
-def _normalize3(v):
-    v = np.asarray(v, _F)
-    with np.errstate(all="ignore"):
-        return (v / np.sqrt(np.dot(v, v))).astype(_F)
-
-
-def _dot(a, b):
-    """Row-wise dot products of (n, 3) arrays (or an (n, 3) array with a 3-vector)."""
-    if b.ndim == 1:
-        return rows_times(a, b)
-    return np.einsum("ij,ij->i", a, b)
-
-
-class _FaceTerms:
-    """A face's material, as per-vertex (n, 4) arrays or broadcastable (1, 4) rows."""
-
-    def __init__(self, mat: Material, tracked, colors):
-        def pick(i, value):
-            return colors if tracked[i] else np.asarray(value, _F)[None, :]
-        self.emission = pick(EMISSION, mat.emission)
-        self.ambient = pick(AMBIENT, mat.ambient)
-        self.diffuse = pick(DIFFUSE, mat.diffuse)
-        self.specular = pick(SPECULAR, mat.specular)
-        self.shininess = _F(min(max(mat.shininess, -128.0), 128.0))   # Mesa's LIT clamp
-
-
-def _light_geometry(light: LightSource, V, eye_hat):
-    """Per-light vectors: VP (n, 3) or (3,), the half vector, and att * spot (n,) or None."""
-    pos = np.asarray(light.position, _F)
-    n = V.shape[0]
-    scale = None
-    if pos[3] == 0.0:
-        VP = _normalize3(pos[:3])                                      # directional
-        dist = None
-    else:
-        VP = (pos[:3] / pos[3]).astype(_F)[None, :] - V                # positional
-        with np.errstate(all="ignore"):
-            inv_d = (1.0 / np.sqrt(_dot(VP, VP))).astype(_F)
-        VP = VP * inv_d[:, None]
-        dist = inv_d
-    if light.spot_cutoff != 180.0:
-        s_dir = _normalize3(light.spot_direction)
-        cos_cut = _F(max(np.cos(_F(light.spot_cutoff) * np.pi / 180.0), 0.0))
-        spot_dot = -_dot(np.atleast_2d(VP), s_dir)
-        with np.errstate(all="ignore"):
-            spot = np.where(spot_dot > cos_cut,
-                            np.power(spot_dot, _F(light.spot_exponent)), _F(0.0)).astype(_F)
-        scale = np.broadcast_to(spot, (n,)) if spot.shape[0] == 1 else spot
-    k0, k1, k2 = (float(k) for k in light.attenuation)
-    if dist is not None and (k0, k1, k2) != (1.0, 0.0, 0.0):
-        # dist holds 1/|VP|; Mesa takes its reciprocal back (spec eq. 2.4).
-        with np.errstate(all="ignore"):
-            d = (1.0 / dist).astype(_F)
-            att = (1.0 / (_F(k0) + _F(k1) * d + _F(k2) * d * d)).astype(_F)
-        scale = att if scale is None else (att * scale).astype(_F)
-    if eye_hat is not None:                                            # local viewer
-        half = _normalize_rows(np.atleast_2d(VP) - eye_hat)
-    elif VP.ndim == 1:
-        half = _normalize3(VP + np.array([0.0, 0.0, 1.0], _F))
-    else:
-        half = _normalize_rows(VP + np.array([0.0, 0.0, 1.0], _F))
-    return VP, half, scale
+        return V.normal_stream(_records(normals.shape[0], normals), nm, flags, f)
 
 
 def light_vertices(params: LightingParams, eye: np.ndarray, normals: np.ndarray,
                    colors: np.ndarray, modelview: np.ndarray) -> LitColors:
     """Lit primary and secondary colours of a batch of vertices (spec 2.14.1).
+
+    The front end's kernel (kernels/vertex.py ``light_vertex``), run on its own.
 
     Parameters
     ----------
@@ -261,58 +220,78 @@ def light_vertices(params: LightingParams, eye: np.ndarray, normals: np.ndarray,
         Front (and, with two-sided lighting, back) primary and secondary
         colours, float32 (n, 4), clamped to [0, 1].
     """
+    from .kernels import vertex as V
+
+    eye = np.ascontiguousarray(eye, np.float64).reshape(-1, 4)
     n = eye.shape[0]
-    normal = eye_normals(modelview, normals, params.normalize, params.rescale_normal)
-    V = np.asarray(eye[:, :3], _F)
-    colors = np.asarray(colors, _F)
-    faces = [_FaceTerms(params.front, params.color_material[0], colors)]
-    if params.two_side:
-        faces.append(_FaceTerms(params.back, params.color_material[1], colors))
-    a_cs = np.asarray(params.model_ambient, _F)[None, :3]
-    prim, sec = [], []
-    for f in faces:
-        p = np.empty((n, 4), _F)
-        # Scene colour: e_cm + a_cm a_cs; alpha from the diffuse material.
-        p[:, :3] = f.emission[:, :3] + f.ambient[:, :3] * a_cs
-        p[:, 3] = f.diffuse[:, 3]
-        prim.append(p)
-        sec.append(np.zeros((n, 4), _F) if params.separate_specular else None)
-    eye_hat = _normalize_rows(V) if params.local_viewer else None
-    for light in params.lights:
-        VP, half, scale = _light_geometry(light, V, eye_hat)
-        n_dot_vp = _dot(normal, VP).astype(_F)
-        n_dot_h = _dot(normal, half).astype(_F)
-        la = np.asarray(light.ambient, _F)[None, :3]
-        ld = np.asarray(light.diffuse, _F)[None, :3]
-        ls = np.asarray(light.specular, _F)[None, :3]
-        for side, f in enumerate(faces):
-            sign = _F(1.0) if side == 0 else _F(-1.0)       # back: negated normal
-            ndl = sign * n_dot_vp
-            ndh = sign * n_dot_h
-            diff = np.maximum(ndl, _F(0.0))
-            with np.errstate(all="ignore"):
-                spec = np.where(ndl > 0.0, np.power(np.maximum(ndh, _F(0.0)), f.shininess),
-                                _F(0.0)).astype(_F)
-            amb_term = np.broadcast_to(f.ambient[:, :3] * la, (n, 3))
-            diff_term = diff[:, None] * (f.diffuse[:, :3] * ld)
-            spec_term = spec[:, None] * (f.specular[:, :3] * ls)
-            if scale is not None:
-                s = scale[:, None]
-                amb_term, diff_term, spec_term = amb_term * s, diff_term * s, spec_term * s
-            prim[side][:, :3] += amb_term + diff_term
-            if params.separate_specular:
-                sec[side][:, :3] += spec_term
-            else:
-                prim[side][:, :3] += spec_term
-    out = []
-    for side in range(len(faces)):
-        p = np.clip(np.nan_to_num(prim[side], nan=0.0), 0.0, 1.0)
-        if sec[side] is None:
-            s = np.zeros((n, 4), _F)       # SINGLE_COLOR: the secondary colour is 0
-        else:
-            s = np.clip(np.nan_to_num(sec[side], nan=0.0), 0.0, 1.0)
-        s[:, 3] = 1.0
-        out.append((p.astype(_F), s.astype(_F)))
-    if len(out) == 1:
-        return LitColors(out[0][0], out[0][1])
-    return LitColors(out[0][0], out[0][1], out[1][0], out[1][1])
+    rec = _records(n, np.asarray(normals, _F).reshape(n, 3), np.asarray(colors, _F).reshape(n, 4))
+    nm, f = _normal_matrix(np.asarray(modelview, np.float64))
+    lights_f, lights_i, mats, ambient, flags = pack_lighting(params)
+    flags[V.LG_NORMALIZE] = params.normalize
+    flags[V.LG_RESCALE] = params.rescale_normal and not params.normalize
+    with np.errstate(all="ignore"):
+        front, back = V.light_stream(rec, eye, nm, f, lights_f, lights_i, mats, ambient, flags)
+    if not params.two_side:
+        return LitColors(front[:, :4].copy(), front[:, 4:].copy())
+    return LitColors(front[:, :4].copy(), front[:, 4:].copy(), back[:, :4].copy(),
+                     back[:, 4:].copy())
+
+
+def pack_lighting(params: LightingParams | None):
+    """The lighting constants of the front-end kernel (kernels/vertex.py LF_* / LI_* / MF_* / LG_*).
+
+    What a light contributes independently of the vertex -- the direction and
+    half vector of a directional light, the normalised spot direction, the
+    cutoff's cosine -- is computed here with the same expressions
+    :func:`light_vertices` uses.
+
+    Returns
+    -------
+    (lights_f, lights_i, mats, model_ambient, flags)
+        float32 (nl, LIGHT_F), int64 (nl, LIGHT_I), float32 (2, MAT_F),
+        float32 (4,), int64 (LFLAGS,).  With ``params`` None (lighting off)
+        the flags say so and the rest is empty.
+    """
+    from .kernels import vertex as V
+
+    flags = np.zeros(V.LFLAGS, np.int64)
+    mats = np.zeros((2, V.MAT_F), _F)
+    if params is None:
+        return (np.zeros((0, V.LIGHT_F), _F), np.zeros((0, V.LIGHT_I), np.int64), mats,
+                np.zeros(4, _F), flags)
+    nl = len(params.lights)
+    lf = np.zeros((nl, V.LIGHT_F), _F)
+    li = np.zeros((nl, V.LIGHT_I), np.int64)
+    for i, light in enumerate(params.lights):
+        pos = np.asarray(light.position, _F)
+        lf[i, V.LF_AMBIENT:V.LF_AMBIENT + 4] = light.ambient
+        lf[i, V.LF_DIFFUSE:V.LF_DIFFUSE + 4] = light.diffuse
+        lf[i, V.LF_SPECULAR:V.LF_SPECULAR + 4] = light.specular
+        lf[i, V.LF_POSITION:V.LF_POSITION + 4] = pos
+        if pos[3] == 0.0:
+            li[i, V.LI_DIRECTIONAL] = 1
+            vp = _normalize3(pos[:3])
+            lf[i, V.LF_VP:V.LF_VP + 3] = vp
+            lf[i, V.LF_HALF:V.LF_HALF + 3] = _normalize3(vp + np.array([0.0, 0.0, 1.0], _F))
+        if light.spot_cutoff != 180.0:
+            li[i, V.LI_SPOT] = 1
+            lf[i, V.LF_SPOT_DIR:V.LF_SPOT_DIR + 3] = _normalize3(light.spot_direction)
+            lf[i, V.LF_SPOT_EXP] = _F(light.spot_exponent)
+            lf[i, V.LF_COS_CUT] = _F(max(np.cos(_F(light.spot_cutoff) * np.pi / 180.0), 0.0))
+        k = tuple(float(v) for v in light.attenuation)
+        if pos[3] != 0.0 and k != (1.0, 0.0, 0.0):
+            li[i, V.LI_ATTEN] = 1
+            lf[i, V.LF_ATTEN:V.LF_ATTEN + 3] = [_F(v) for v in k]
+    for side, mat in enumerate((params.front, params.back)):
+        mats[side, V.MF_AMBIENT:V.MF_AMBIENT + 4] = mat.ambient
+        mats[side, V.MF_DIFFUSE:V.MF_DIFFUSE + 4] = mat.diffuse
+        mats[side, V.MF_SPECULAR:V.MF_SPECULAR + 4] = mat.specular
+        mats[side, V.MF_EMISSION:V.MF_EMISSION + 4] = mat.emission
+        mats[side, V.MF_SHININESS] = _F(min(max(mat.shininess, -128.0), 128.0))   # Mesa's LIT clamp
+    flags[V.LG_ON] = 1
+    flags[V.LG_LOCAL_VIEWER] = params.local_viewer
+    flags[V.LG_TWO_SIDE] = params.two_side
+    flags[V.LG_SEPARATE_SPECULAR] = params.separate_specular
+    flags[V.LG_NLIGHTS] = nl
+    flags[V.LG_TRACK:V.LG_TRACK + 8] = [bool(t) for face in params.color_material for t in face]
+    return lf, li, mats, np.asarray(params.model_ambient, _F), flags

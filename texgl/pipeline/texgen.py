@@ -25,8 +25,9 @@ Formulas (spec 2.11.4; Mesa ffvertex_prog.c ``build_texture_transform``,
 * REFLECTION_MAP (rx, ry, rz) for (s, t, r);  NORMAL_MAP (nx, ny, nz).
   Neither is allowed on Q.
 
-Everything is computed in float64 numpy over all vertices at once (a few
-dot products per vertex: no kernel needed); the caller stores float32.
+Everything is computed in float64; the front end stores float32 after the
+texture matrix.  The front end computes it per vertex in kernels/vertex.py;
+the functions here run that kernel on their own.
 """
 
 from __future__ import annotations
@@ -35,13 +36,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .linalg import rows_times, safe_inverse
-
+from .kernels import vertex as V
+from .linalg import safe_inverse
 from .modes import TexGenMode
-from .vertex import transform_normals
 
 __all__ = ["TexGenParams", "generate_texcoords", "texgen_eye_normals", "reflection_vectors",
-           "sphere_map"]
+           "sphere_map", "normal_matrix"]
 
 _NORMAL_MODES = (TexGenMode.SPHERE_MAP, TexGenMode.REFLECTION_MAP, TexGenMode.NORMAL_MAP)
 
@@ -92,6 +92,23 @@ class TexGenParams:
         return any(m in _NORMAL_MODES for m in self.modes)
 
 
+def normal_matrix(modelview: np.ndarray):
+    """Texgen's normal matrix (the inverse of the upper 3x3 of M, float64) and
+    GL_RESCALE_NORMAL's factor 1 / sqrt(m31^2 + m32^2 + m33^2) of M^-1 (Mesa
+    ``_ModelViewInvScale``; a tiny row counts as 1)."""
+    modelview = np.asarray(modelview, np.float64)
+    inv = safe_inverse(modelview)
+    f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
+    return np.ascontiguousarray(safe_inverse(modelview[:3, :3])), 1.0 / np.sqrt(f if f >= 1e-12 else 1.0)
+
+
+def _flags(normalize: bool, rescale: bool) -> np.ndarray:
+    flags = np.zeros(V.LFLAGS, np.int64)
+    flags[V.LG_NORMALIZE] = bool(normalize)
+    flags[V.LG_RESCALE] = bool(rescale)
+    return flags
+
+
 def texgen_eye_normals(modelview: np.ndarray, normals: np.ndarray, normalize: bool = False,
                        rescale: bool = False) -> np.ndarray:
     """Eye-space normals as texgen sees them (spec 2.11.3; Mesa get_transformed_normal).
@@ -111,15 +128,10 @@ def texgen_eye_normals(modelview: np.ndarray, normals: np.ndarray, normalize: bo
     -------
     ndarray of float64, shape (n, 3)
     """
-    n = transform_normals(np.asarray(modelview, np.float64), np.asarray(normals, np.float64))
-    if normalize:
-        with np.errstate(all="ignore"):
-            n = n / np.sqrt(np.einsum("ij,ij->i", n, n))[:, None]
-    elif rescale:
-        inv = safe_inverse(modelview)
-        f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
-        n = n * (1.0 / np.sqrt(f if f >= 1e-12 else 1.0))
-    return n
+    nm3, f = normal_matrix(modelview)
+    with np.errstate(all="ignore"):
+        return V.texgen_normal_stream(np.ascontiguousarray(normals, np.float64).reshape(-1, 3),
+                                      nm3, _flags(normalize, rescale), f)
 
 
 def reflection_vectors(eye: np.ndarray, normals: np.ndarray) -> np.ndarray:
@@ -136,11 +148,9 @@ def reflection_vectors(eye: np.ndarray, normals: np.ndarray) -> np.ndarray:
     -------
     ndarray of float64, shape (n, 3)
     """
-    v = np.asarray(eye, np.float64)[:, :3]
+    eye = np.ascontiguousarray(np.asarray(eye, np.float64)[:, :3])
     with np.errstate(all="ignore"):
-        u = v / np.sqrt(np.einsum("ij,ij->i", v, v))[:, None]
-    nu = np.einsum("ij,ij->i", normals, u)
-    return u - 2.0 * nu[:, None] * normals
+        return V.reflect_stream(eye, np.ascontiguousarray(normals, np.float64).reshape(-1, 3))
 
 
 def sphere_map(r: np.ndarray) -> np.ndarray:
@@ -149,16 +159,16 @@ def sphere_map(r: np.ndarray) -> np.ndarray:
     m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), s = rx/m + 1/2, t = ry/m + 1/2.
     For r = (0, 0, -1), m = 0 and the result is not finite (as in Mesa).
     """
-    m = 2.0 * np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2 + (r[:, 2] + 1.0) ** 2)
     with np.errstate(all="ignore"):
-        inv_m = 1.0 / m
-    return np.stack([r[:, 0] * inv_m + 0.5, r[:, 1] * inv_m + 0.5], axis=1)
+        return V.sphere_stream(np.ascontiguousarray(r, np.float64).reshape(-1, 3))
 
 
 def generate_texcoords(params: TexGenParams, texcoords: np.ndarray, obj: np.ndarray,
                        eye: np.ndarray, normals: np.ndarray | None = None,
                        modelview: np.ndarray | None = None) -> np.ndarray:
     """Texture coordinates of one unit with generation applied (spec 2.11.4).
+
+    The front end's kernel (kernels/vertex.py ``texgen_unit``), run on its own.
 
     Parameters
     ----------
@@ -179,32 +189,21 @@ def generate_texcoords(params: TexGenParams, texcoords: np.ndarray, obj: np.ndar
     ndarray of float64, shape (n, 4)
         Before the texture matrix.
     """
-    out = np.array(texcoords, np.float64, copy=True)
+    tc = np.ascontiguousarray(texcoords, np.float64).reshape(-1, 4)
+    n = tc.shape[0]
     if not params.active:
-        return out
-    modes = params.modes
-    eye_n = refl = None
+        return tc.copy()
     if params.needs_normals:
         if normals is None or modelview is None:
             raise ValueError("SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP need normals and the modelview")
-        eye_n = texgen_eye_normals(modelview, normals, params.normalize, params.rescale_normal)
-        if TexGenMode.SPHERE_MAP in modes or TexGenMode.REFLECTION_MAP in modes:
-            refl = reflection_vectors(eye, eye_n)
-    sphere = sphere_map(refl) if TexGenMode.SPHERE_MAP in modes else None
-    obj = np.asarray(obj, np.float64)
-    eye = np.asarray(eye, np.float64)
-    for j, mode in enumerate(modes):          # four coordinates, not a loop over vertices
-        if mode is None:
-            continue
-        if mode == TexGenMode.OBJECT_LINEAR:
-            out[:, j] = rows_times(obj, params.object_planes[j])
-        elif mode == TexGenMode.EYE_LINEAR:
-            out[:, j] = rows_times(eye, params.eye_planes[j])
-        elif mode == TexGenMode.SPHERE_MAP:
-            # Only valid on s and t (the API layer refuses R and Q).
-            out[:, j] = sphere[:, j] if j < 2 else 0.0
-        elif mode == TexGenMode.REFLECTION_MAP:
-            out[:, j] = refl[:, j] if j < 3 else 0.0
-        else:                                   # NORMAL_MAP
-            out[:, j] = eye_n[:, j] if j < 3 else 0.0
-    return out
+        nm3, f = normal_matrix(modelview)
+        normals = np.ascontiguousarray(normals, np.float64).reshape(n, 3)
+    else:
+        nm3, f = np.eye(3), 1.0
+        normals = np.zeros((n, 3))
+    modes = np.array([-1 if m is None else int(m) for m in params.modes], np.int64)
+    with np.errstate(all="ignore"):
+        return V.texgen_stream(tc, np.ascontiguousarray(obj, np.float64).reshape(n, 4),
+                               np.ascontiguousarray(eye, np.float64).reshape(n, 4), normals, modes,
+                               params.object_planes, params.eye_planes, nm3,
+                               _flags(params.normalize, params.rescale_normal), f)

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..pipeline import draw as pipeline_draw
 from ..pipeline.fragment_ops import BlendParams, FragmentOpsParams, StencilParams
-from ..pipeline.modes import Face
+from ..pipeline.modes import Face, Primitive
 from . import limits
 
 
@@ -88,47 +88,50 @@ def draw_params(ctx) -> pipeline_draw.DrawParams:
     )
 
 
+_KIND = {Primitive.POINTS: 0, Primitive.LINES: 1, Primitive.LINE_LOOP: 1,
+         Primitive.LINE_STRIP: 1}          # every other glBegin mode: triangles (2)
+
+
 def draw_segments(ctx, segments) -> None:
     """Draw consecutive primitives ``[(mode, positions, records), ...]`` as few batches.
 
     Exactly as drawing each in turn (primitive order is kept), but runs of
-    segments that decompose into the same kind of primitive go down the
-    pipeline together: a quadric's 128 quad strips cost one pipeline pass.
+    segments of the same kind (points, lines, triangles) go down the
+    pipeline together: a quadric's 128 quad strips cost one pass.
     """
-    from ..pipeline import primitive as P
-    run, kind = [], None             # [(assembly, positions, records)], their kind
+    run, kind = [], None
 
     def flush():
         if not run:
             return
-        counts = [seg[1].shape[0] for seg in run]
-        asm = P.concatenate([seg[0] for seg in run], counts)
+        counts = np.array([seg[1].shape[0] for seg in run], np.int64)
+        starts = np.zeros(len(run) + 1, np.int64)
+        np.cumsum(counts, out=starts[1:])
+        modes = np.array([int(seg[0]) for seg in run], np.int64)
         positions = np.concatenate([seg[1] for seg in run])
         records = np.concatenate([seg[2] for seg in run])
-        with np.errstate(all="ignore"):
-            pipeline_draw.draw_batch(ctx.framebuffer, None, positions, records,
-                                     draw_params(ctx), assembly=asm)
+        pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts,
+                                 np.ascontiguousarray(positions, np.float64),
+                                 np.ascontiguousarray(records, np.float32), draw_params(ctx))
         run.clear()
 
-    assembled = {}                   # (mode, count) -> Assembly: strips repeat
     for mode, positions, records in segments:
-        key = (mode, positions.shape[0])
-        asm = assembled.get(key)
-        if asm is None:
-            asm = assembled[key] = P.assemble(mode, positions.shape[0])
-        k = P.kind(asm)
-        if k == "empty":
+        if positions.shape[0] == 0:
             continue
+        k = _KIND.get(Primitive(mode), 2)
         if k != kind:
             flush()
             kind = k
-        run.append((asm, positions, records))
+        run.append((mode, positions, records))
     flush()
 
 
 def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
     """Draw a batch: ``positions`` float64 (n, 4), ``records`` float32 (n, VertexRecord.WIDTH)."""
-    if positions.shape[0] == 0:
+    n = positions.shape[0]
+    if n == 0:
         return
-    with np.errstate(all="ignore"):
-        pipeline_draw.draw_batch(ctx.framebuffer, mode, positions, records, draw_params(ctx))
+    mode = Primitive(mode)
+    pipeline_draw.draw_batch(ctx.framebuffer, _KIND.get(mode, 2), np.array([int(mode)], np.int64),
+                             np.array([0, n], np.int64), np.ascontiguousarray(positions, np.float64),
+                             np.ascontiguousarray(records, np.float32), draw_params(ctx))

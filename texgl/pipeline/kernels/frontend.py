@@ -1,0 +1,158 @@
+"""The front end of a draw: two kernel calls between the GL call and the deferred frame.
+
+1. :func:`process` -- the vertex stage (kernels/vertex.py) and the
+   primitive stage (kernels/primitives.py): window-space vertices and runs
+   of primitives, in drawing order;
+2. :func:`record` -- primitive set-up (kernels/setup.py) of every run into
+   the frame's arrays, after the caller has made room for them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .primitives import RUN_FILL, RUN_LINES, line_stage, point_stage, triangle_stage
+from .setup import setup_lines, setup_points, setup_triangles
+from .vertex import vertex_stage
+
+
+@njit(cache=True, error_model="numpy")
+def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
+            model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
+            rflags, planes, vp, depth_range):
+    """Vertex and primitive stages of one batch.
+
+    The batch is consecutive segments of one ``kind`` (0 points, 1 lines,
+    2 triangles): segment i is glBegin mode ``seg_modes[i]`` over vertices
+    seg_starts[i]..seg_starts[i+1].  Returns ``(win, attrs, tris, lines, points,
+    runs)`` (kernels/primitives.py).
+    """
+    clip, attrs, back = vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64,
+                                     lights_f, lights_i, mats, model_ambient, lflags,
+                                     unit_cols, modes, obj_planes, eye_planes, tex_mats)
+    if kind == 0:
+        return point_stage(seg_starts, clip, attrs, planes, vp, depth_range)
+    if kind == 1:
+        return line_stage(seg_modes, seg_starts, clip, attrs, rflags, planes, vp, depth_range)
+    return triangle_stage(seg_modes, seg_starts, clip, attrs, back, rflags, planes, vp,
+                          depth_range)
+
+
+@njit(cache=True, error_model="numpy")
+def wide_line_quads(win, lines, width):
+    """Mesa draw_pipe_wide_line.c: each line as two triangles (corners P, vertices pv).
+
+    A rectangle of the (unrounded) width, stretched across the minor axis,
+    moved half a pixel back along the major axis and nudged by 1/8 pixel;
+    mirrored into texgl's y-up frame (Mesa works y-down: its "-bias" on y is
+    "+bias" here and its top-to-bottom test is y0 > y1 here).
+    """
+    half = np.float32(0.5) * np.float32(width)
+    bias = np.float32(0.125)          # half_pixel_center
+    up = np.float64(half + bias)      # float32 sums, as NumPy forms them
+    down = np.float64(-half + bias)
+    m = lines.shape[0]
+    P = np.empty((2 * m, 3, 2), np.float64)
+    pv = np.empty((2 * m, 3), np.int32)
+    c = np.empty((4, 2), np.float64)
+    for i in range(m):
+        a = lines[i, 0]
+        e = lines[i, 1]
+        p0x, p0y = win[a, 0], win[a, 1]
+        p1x, p1y = win[e, 0], win[e, 1]
+        c[0, 0] = p0x
+        c[0, 1] = p0y
+        c[1, 0] = p0x
+        c[1, 1] = p0y
+        c[2, 0] = p1x
+        c[2, 1] = p1y
+        c[3, 0] = p1x
+        c[3, 1] = p1y
+        if abs(p0x - p1x) > abs(p0y - p1y):
+            # x-major: stretch in y; Mesa's y - hw - bias becomes y + hw + bias here.
+            c[0, 1] += up
+            c[1, 1] += down
+            c[2, 1] += up
+            c[3, 1] += down
+            shift = -0.5 if p0x < p1x else 0.5
+            for j in range(4):
+                c[j, 0] += shift
+        else:
+            # y-major: stretch in x, shift half a pixel back along y.
+            c[0, 0] += down
+            c[1, 0] += up
+            c[2, 0] += down
+            c[3, 0] += up
+            yshift = 0.5 if p0y > p1y else -0.5
+            for j in range(4):
+                c[j, 1] += yshift
+        # triangles (c0, c2, c3) and (c0, c3, c1), interleaved to keep line order
+        for q in range(2):
+            P[2 * i, 0, q] = c[0, q]
+            P[2 * i, 1, q] = c[2, q]
+            P[2 * i, 2, q] = c[3, q]
+            P[2 * i + 1, 0, q] = c[0, q]
+            P[2 * i + 1, 1, q] = c[3, q]
+            P[2 * i + 1, 2, q] = c[1, q]
+        pv[2 * i, 0] = a
+        pv[2 * i, 1] = e
+        pv[2 * i, 2] = e
+        pv[2 * i + 1, 0] = a
+        pv[2 * i + 1, 1] = e
+        pv[2 * i + 1, 2] = a
+    return P, pv
+
+
+@njit(cache=True, error_model="numpy")
+def record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
+           kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes):
+    """Set up every run into the frame's arrays from primitive ``start`` and plane
+    word ``pstart``; returns (primitives, plane words) written.
+
+    ``kinds_code`` holds the layout codes of (TRIANGLE, LINE, POINT).
+    """
+    n = 0
+    w = 0
+    for r in range(runs.shape[0]):
+        kind = runs[r, 0]
+        s0 = runs[r, 1]
+        cnt = runs[r, 2]
+        if cnt == 0:
+            continue
+        if kind == RUN_FILL:
+            sel = tris[s0:s0 + cnt]
+            P = np.empty((cnt, 3, 2), np.float64)
+            pv = np.empty((cnt, 3), np.int32)
+            for i in range(cnt):
+                for j in range(3):
+                    v = sel[i, j]
+                    pv[i, j] = v
+                    P[i, j, 0] = win[v, 0]
+                    P[i, j, 1] = win[v, 1]
+            a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state,
+                                   start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                                   planes)
+        elif kind == RUN_LINES:
+            sel = lines[s0:s0 + cnt]
+            if line_width > 1.0:
+                P, pv = wide_line_quads(win, sel, line_width)
+                a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state,
+                                       start + n, pstart + w, kinds, states, geoms, infos,
+                                       boxes, planes)
+            else:
+                sel32 = np.empty((cnt, 2), np.int32)
+                for i in range(cnt):
+                    sel32[i, 0] = sel[i, 0]
+                    sel32[i, 1] = sel[i, 1]
+                a, b = setup_lines(sel32, win, attrs, flat, hs, width, kinds_code[1], state,
+                                   start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                                   planes)
+        else:
+            sel = points[s0:s0 + cnt].astype(np.int32)
+            a, b = setup_points(sel, win, attrs, point_size, hs, width, kinds_code[2], state,
+                                start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                                planes)
+        n += a
+        w += b
+    return n, w

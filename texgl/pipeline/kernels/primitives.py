@@ -1,0 +1,590 @@
+"""The primitive stage of the front end (spec 2.6.1, 2.12, 2.14.1, 2.14.7, 3.5.4).
+
+After the vertex stage (kernels/vertex.py): primitive assembly as Mesa's
+draw module decomposes glBegin modes (pipeline/primitive.py documents the
+decomposition), flat shading's provoking vertex, clipping (pipeline/clip.py
+documents Mesa's rules; kernels/clip.py clips the triangles that straddle a
+plane), the viewport transform, facing and culling, two-sided colour
+selection and polygon modes.  The result is a vertex pool in window
+coordinates and *runs* of primitives (filled triangles, lines, points) in
+the order they are drawn, which kernels/setup.py then records.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .clip import clip_triangle_polygons
+
+# glBegin modes (texgl.pipeline.modes.Primitive)
+P_POINTS = 0
+P_LINES = 1
+P_LINE_LOOP = 2
+P_LINE_STRIP = 3
+P_TRIANGLES = 4
+P_TRIANGLE_STRIP = 5
+P_TRIANGLE_FAN = 6
+P_QUADS = 7
+P_QUAD_STRIP = 8
+P_POLYGON = 9
+
+# Run kinds
+RUN_FILL = 0
+RUN_LINES = 1
+RUN_POINTS = 2
+
+# Raster flags (int64 (RFLAGS,))
+RF_FLAT = 0           # glShadeModel(GL_FLAT)
+RF_CULL = 1           # 0 off, 1 FRONT, 2 BACK, 3 FRONT_AND_BACK
+RF_CW = 2             # glFrontFace(GL_CW)
+RF_MODE_FRONT = 3     # PolygonMode of front and back faces (POINT 0, LINE 1, FILL 2)
+RF_MODE_BACK = 4
+RF_NPLANES = 5        # all clip planes: the 6 of the view volume, then the user's
+RFLAGS = 6
+
+_MODE_POINT = 0
+_MODE_LINE = 1
+_MODE_FILL = 2
+
+# The six view-volume planes in Mesa's outcode/clipping order (clip.VIEW_VOLUME_PLANES).
+N_VIEW_PLANES = 6
+
+
+# --------------------------------------------------------------------------
+# Assembly (pipeline/primitive.py)
+# --------------------------------------------------------------------------
+
+@njit(cache=True)
+def triangle_count(mode, n):
+    if mode == P_TRIANGLES:
+        return n // 3
+    if mode == P_TRIANGLE_STRIP or mode == P_TRIANGLE_FAN or mode == P_POLYGON:
+        return max(n - 2, 0)
+    if mode == P_QUADS:
+        return 2 * (n // 4)
+    if mode == P_QUAD_STRIP:
+        return 2 * ((n - 2) // 2) if n >= 4 else 0
+    return 0
+
+
+@njit(cache=True)
+def _triangles_of(mode, n, o, tris, flags, t0):
+    """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0."""
+    m = triangle_count(mode, n)
+    for t in range(t0, t0 + m):
+        flags[t, 0] = True
+        flags[t, 1] = True
+        flags[t, 2] = True
+    if mode == P_TRIANGLES:
+        for t in range(m):
+            for c in range(3):
+                tris[t0 + t, c] = o + 3 * t + c
+    elif mode == P_TRIANGLE_STRIP:
+        for k in range(m):
+            if k & 1:
+                tris[t0 + k, 0] = o + k + 1
+                tris[t0 + k, 1] = o + k
+            else:
+                tris[t0 + k, 0] = o + k
+                tris[t0 + k, 1] = o + k + 1
+            tris[t0 + k, 2] = o + k + 2
+    elif mode == P_TRIANGLE_FAN:
+        for k in range(m):
+            tris[t0 + k, 0] = o
+            tris[t0 + k, 1] = o + k + 1
+            tris[t0 + k, 2] = o + k + 2
+    elif mode == P_QUADS or mode == P_QUAD_STRIP:
+        for q in range(m // 2):
+            b = o + (4 if mode == P_QUADS else 2) * q
+            if mode == P_QUADS:
+                a0, a1, a2 = b, b + 1, b + 3
+                c0, c1, c2 = b + 1, b + 2, b + 3
+            else:
+                a0, a1, a2 = b + 2, b, b + 3
+                c0, c1, c2 = b, b + 1, b + 3
+            r = t0 + 2 * q
+            tris[r, 0] = a0
+            tris[r, 1] = a1
+            tris[r, 2] = a2
+            tris[r + 1, 0] = c0
+            tris[r + 1, 1] = c1
+            tris[r + 1, 2] = c2
+            flags[r, 1] = False            # the quad's diagonal is no edge
+            flags[r + 1, 2] = False
+    elif mode == P_POLYGON:
+        for k in range(m):
+            tris[t0 + k, 0] = o + k + 1
+            tris[t0 + k, 1] = o + k + 2
+            tris[t0 + k, 2] = o
+            flags[t0 + k, 0] = True          # edge v(k+1) -> v(k+2)
+            flags[t0 + k, 1] = k == m - 1    # closing edge v(n-1) -> v0
+            flags[t0 + k, 2] = k == 0        # first edge v0 -> v1
+    return m
+
+
+@njit(cache=True)
+def assemble_triangles(modes, starts):
+    """Triangles (last index provokes) and their edge flags (edge e: corner e -> e + 1)
+    of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1]."""
+    total = 0
+    for i in range(modes.shape[0]):
+        total += triangle_count(modes[i], starts[i + 1] - starts[i])
+    tris = np.empty((total, 3), np.int64)
+    flags = np.empty((total, 3), np.bool_)
+    t = 0
+    for i in range(modes.shape[0]):
+        t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t)
+    return tris, flags
+
+
+@njit(cache=True)
+def _line_count(mode, n):
+    if mode == P_LINES:
+        return n // 2
+    if n < 2:
+        return 0
+    return n - 1 + (1 if mode == P_LINE_LOOP else 0)
+
+
+@njit(cache=True)
+def assemble_lines(modes, starts):
+    """Lines of consecutive segments (as assemble_triangles)."""
+    total = 0
+    for i in range(modes.shape[0]):
+        total += _line_count(modes[i], starts[i + 1] - starts[i])
+    lines = np.empty((total, 2), np.int64)
+    r = 0
+    for i in range(modes.shape[0]):
+        mode = modes[i]
+        o = starts[i]
+        n = starts[i + 1] - o
+        if mode == P_LINES:
+            for j in range(n // 2):
+                lines[r, 0] = o + 2 * j
+                lines[r, 1] = o + 2 * j + 1
+                r += 1
+        elif n >= 2:
+            for j in range(n - 1):
+                lines[r, 0] = o + j
+                lines[r, 1] = o + j + 1
+                r += 1
+            if mode == P_LINE_LOOP:
+                lines[r, 0] = o + n - 1
+                lines[r, 1] = o
+                r += 1
+    return lines
+
+
+# --------------------------------------------------------------------------
+# Flat shading, clipping, viewport
+# --------------------------------------------------------------------------
+
+@njit(cache=True)
+def provoke(clip, attrs, prims, ncols):
+    """Flat shading (spec 2.14.7): every corner gets its own vertex carrying the
+    provoking (last) vertex's colour columns ``ncols`` (so clipping cannot lose them)."""
+    m, c = prims.shape
+    clip2 = np.empty((m * c, 4), np.float64)
+    attrs2 = np.empty((m * c, attrs.shape[1]), np.float32)
+    out = np.empty((m, c), np.int64)
+    for t in range(m):
+        pv = prims[t, c - 1]
+        for j in range(c):
+            v = prims[t, j]
+            r = t * c + j
+            for q in range(4):
+                clip2[r, q] = clip[v, q]
+            for q in range(attrs.shape[1]):
+                attrs2[r, q] = attrs[v, q]
+            for q in range(ncols.shape[0]):
+                attrs2[r, ncols[q]] = attrs[pv, ncols[q]]
+            out[t, j] = r
+    return clip2, attrs2, out
+
+
+@njit(cache=True)
+def outcodes(clip, planes):
+    """Signed distances, outcodes (bit j: outside plane j) and the unusable vertices (clip._prepare)."""
+    n = clip.shape[0]
+    npl = planes.shape[0]
+    dist = np.empty((n, npl), np.float64)
+    code = np.zeros(n, np.int64)
+    unusable = np.zeros(n, np.bool_)
+    for v in range(n):
+        c0, c1, c2, c3 = clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3]
+        for j in range(npl):
+            d = c0 * planes[j, 0] + c1 * planes[j, 1] + c2 * planes[j, 2] + c3 * planes[j, 3]
+            dist[v, j] = d
+            if not (d >= 0.0):
+                code[v] |= np.int64(1) << j
+        finite = np.isfinite(c0) and np.isfinite(c1) and np.isfinite(c2) and np.isfinite(c3)
+        # Non-finite input, or the clip-space origin passing every test, has no window position.
+        unusable[v] = (not finite) or (c3 <= 0.0 and code[v] == 0)
+    return dist, code, unusable
+
+
+@njit(cache=True)
+def clip_triangles(clip, attrs, tris, flags, planes):
+    """Triangles inside pass through, straddlers are clipped (kernels/clip.py), the
+    rest dropped; output in input order (pipeline/clip.clip_triangles documents
+    the rules).  Returns (clip2, attrs2, tris2, flags2, src): the input vertices
+    followed by the created ones, and each output triangle's input triangle."""
+    dist, code, unusable = outcodes(clip, planes)
+    m = tris.shape[0]
+    state = np.zeros(m, np.int8)            # 0 drop, 1 inside, 2 straddle
+    ncand = 0
+    for t in range(m):
+        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+        any_out = code[a] | code[b] | code[c]
+        all_out = code[a] & code[b] & code[c]
+        usable = not (unusable[a] or unusable[b] or unusable[c])
+        if usable and any_out == 0:
+            state[t] = 1
+        elif usable and all_out == 0:
+            state[t] = 2
+            ncand += 1
+    cand = np.empty(ncand, np.int64)
+    masks = np.empty(ncand, np.int64)
+    j = 0
+    for t in range(m):
+        if state[t] == 2:
+            cand[j] = t
+            masks[j] = code[tris[t, 0]] | code[tris[t, 1]] | code[tris[t, 2]]
+            j += 1
+    if ncand:
+        new_clip, new_attrs, ktris, ksrc, kedges = clip_triangle_polygons(
+            clip, attrs, dist, tris, cand, masks, planes, flags, N_VIEW_PLANES)
+    else:
+        new_clip = np.empty((0, 4), np.float64)
+        new_attrs = np.empty((0, attrs.shape[1]), np.float32)
+        ktris = np.empty((0, 3), np.int64)
+        ksrc = np.empty(0, np.int64)
+        kedges = np.empty((0, 3), np.bool_)
+    n = clip.shape[0]
+    nv = new_clip.shape[0]
+    if nv:
+        clip2 = np.empty((n + nv, 4), np.float64)
+        clip2[:n] = clip
+        clip2[n:] = new_clip
+        attrs2 = np.empty((n + nv, attrs.shape[1]), np.float32)
+        attrs2[:n] = attrs
+        attrs2[n:] = new_attrs
+    else:
+        clip2 = clip
+        attrs2 = attrs
+    nin = 0
+    for t in range(m):
+        if state[t] == 1:
+            nin += 1
+    out = np.empty((nin + ktris.shape[0], 3), np.int64)
+    oflags = np.empty((nin + ktris.shape[0], 3), np.bool_)
+    src = np.empty(nin + ktris.shape[0], np.int64)
+    k = 0
+    r = 0
+    for t in range(m):
+        if state[t] == 1:
+            for q in range(3):
+                out[r, q] = tris[t, q]
+                oflags[r, q] = flags[t, q]
+            src[r] = t
+            r += 1
+        elif state[t] == 2:
+            while k < ksrc.shape[0] and ksrc[k] == t:
+                for q in range(3):
+                    out[r, q] = ktris[k, q]
+                    oflags[r, q] = kedges[k, q]
+                src[r] = t
+                r += 1
+                k += 1
+    return clip2, attrs2, out, oflags, src
+
+
+@njit(cache=True)
+def clip_lines(clip, attrs, lines, planes):
+    """Mesa's do_clip_line (pipeline/clip.clip_lines documents it): each outside end
+    point moves by the largest t of the planes it is outside of; the segment
+    survives when the moves add up to less than 1.  Returns (clip2, attrs2,
+    lines2, src)."""
+    dist, code, unusable = outcodes(clip, planes)
+    m = lines.shape[0]
+    n = clip.shape[0]
+    k = attrs.shape[1]
+    npl = planes.shape[0]
+    new_clip = np.empty((2 * m, 4), np.float64)
+    new_attrs = np.empty((2 * m, k), np.float32)
+    out = np.empty((m, 2), np.int64)
+    src = np.empty(m, np.int64)
+    nv = 0
+    r = 0
+    for s in range(m):
+        i0 = lines[s, 0]
+        i1 = lines[s, 1]
+        c0 = code[i0]
+        c1 = code[i1]
+        if unusable[i0] or unusable[i1]:
+            continue
+        if (c0 | c1) == 0:
+            out[r, 0] = i0
+            out[r, 1] = i1
+            src[r] = s
+            r += 1
+            continue
+        if (c0 & c1) != 0:
+            continue
+        t0 = 0.0
+        t1 = 0.0
+        for j in range(npl):
+            d0 = dist[i0, j]
+            d1 = dist[i1, j]
+            v0 = d0 / (d0 - d1) if d0 < 0.0 else 0.0
+            v1 = d1 / (d1 - d0) if d1 < 0.0 else 0.0
+            if v0 > t0:
+                t0 = v0
+            if v1 > t1:
+                t1 = v1
+        move0 = c0 != 0
+        move1 = c1 != 0
+        if not (t0 + t1 < 1.0):
+            continue
+        w0 = clip[i0, 3] + t0 * (clip[i1, 3] - clip[i0, 3]) if move0 else clip[i0, 3]
+        w1 = clip[i1, 3] + t1 * (clip[i0, 3] - clip[i1, 3]) if move1 else clip[i1, 3]
+        if not (w0 > 0.0 and w1 > 0.0):
+            continue
+        e0 = i0
+        e1 = i1
+        if move0:
+            for q in range(4):
+                new_clip[nv, q] = clip[i0, q] + t0 * (clip[i1, q] - clip[i0, q])
+            for q in range(k):
+                a0 = np.float64(attrs[i0, q])
+                a1 = np.float64(attrs[i1, q])
+                new_attrs[nv, q] = np.float32(a0 + t0 * (a1 - a0))
+            e0 = n + nv
+            nv += 1
+        if move1:
+            for q in range(4):
+                new_clip[nv, q] = clip[i1, q] + t1 * (clip[i0, q] - clip[i1, q])
+            for q in range(k):
+                a0 = np.float64(attrs[i0, q])
+                a1 = np.float64(attrs[i1, q])
+                new_attrs[nv, q] = np.float32(a1 + t1 * (a0 - a1))
+            e1 = n + nv
+            nv += 1
+        out[r, 0] = e0
+        out[r, 1] = e1
+        src[r] = s
+        r += 1
+    clip2 = np.empty((n + nv, 4), np.float64)
+    clip2[:n] = clip
+    clip2[n:] = new_clip[:nv]
+    attrs2 = np.empty((n + nv, k), np.float32)
+    attrs2[:n] = attrs
+    attrs2[n:] = new_attrs[:nv]
+    return clip2, attrs2, out[:r], src[:r]
+
+
+@njit(cache=True)
+def viewport(clip, vp, depth_range):
+    """Perspective division and the viewport / depth-range map (spec 2.11.1):
+    window vertices (xw, yw, zw, 1/wc), float64."""
+    n = clip.shape[0]
+    win = np.empty((n, 4), np.float64)
+    hw = vp[2] * 0.5
+    hh = vp[3] * 0.5
+    dz = (depth_range[1] - depth_range[0]) * 0.5
+    mz = (depth_range[0] + depth_range[1]) * 0.5
+    for v in range(n):
+        iw = 1.0 / clip[v, 3]
+        win[v, 0] = (clip[v, 0] * iw + 1.0) * hw + vp[0]
+        win[v, 1] = (clip[v, 1] * iw + 1.0) * hh + vp[1]
+        win[v, 2] = clip[v, 2] * iw * dz + mz
+        win[v, 3] = iw
+    return win
+
+
+# --------------------------------------------------------------------------
+# The stage
+# --------------------------------------------------------------------------
+
+@njit(cache=True)
+def _runs(r, kind, start, count):
+    r[0] = kind
+    r[1] = start
+    r[2] = count
+
+
+@njit(cache=True)
+def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range):
+    """Triangles of a batch to window-space runs (see the module docstring).
+
+    Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
+    filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
+    polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
+    the front faces' polygon mode first, then the back faces', when they differ.
+    """
+    n = clip.shape[0]
+    base = attrs.shape[1]
+    tris, flags = assemble_triangles(modes, starts)
+    two = back.shape[0] == n and n > 0
+    if two:
+        # Two-sided lighting: the back colours ride along through clipping.
+        full = np.empty((n, base + 8), np.float32)
+        full[:, :base] = attrs
+        full[:, base:] = back
+    else:
+        full = attrs
+    if rflags[RF_FLAT]:
+        cols = np.empty(16 if two else 8, np.int64)
+        for q in range(8):
+            cols[q] = q
+            if two:
+                cols[8 + q] = base + q
+        clip, full, tris = provoke(clip, full, tris, cols)
+    clip2, attrs2, tris2, flags2, _ = clip_triangles(clip, full, tris, flags, planes)
+    win = viewport(clip2, vp, depth_range)
+    m = tris2.shape[0]
+    front = np.empty(m, np.bool_)
+    keep = np.empty(m, np.bool_)
+    cull = rflags[RF_CULL]
+    for t in range(m):
+        a, b, c = tris2[t, 0], tris2[t, 1], tris2[t, 2]
+        # Facing from the window-space signed area (spec 2.14.1, eq. 2.6).
+        area = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
+                - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
+        ccw = area > 0
+        front[t] = (not ccw) if rflags[RF_CW] else ccw
+        k = area != 0
+        if cull == 1:
+            k = k and not front[t]
+        elif cull == 2:
+            k = k and front[t]
+        elif cull == 3:
+            k = False
+        keep[t] = k
+    if two:
+        # Two-sided lighting (spec 2.14.1): each triangle takes the front or back
+        # colours by its facing; corners are de-indexed first, then the back
+        # columns are dropped.
+        win2 = np.empty((3 * m, 4), np.float64)
+        out_attrs = np.empty((3 * m, base), np.float32)
+        idx = np.empty((m, 3), np.int64)
+        for t in range(m):
+            for j in range(3):
+                v = tris2[t, j]
+                r = 3 * t + j
+                for q in range(4):
+                    win2[r, q] = win[v, q]
+                for q in range(base):
+                    out_attrs[r, q] = attrs2[v, q]
+                if not front[t]:
+                    for q in range(8):
+                        out_attrs[r, q] = attrs2[v, base + q]
+                idx[t, j] = r
+        win = win2
+        tris2 = idx
+    else:
+        out_attrs = attrs2
+    mf = rflags[RF_MODE_FRONT]
+    mb = rflags[RF_MODE_BACK]
+    ngroups = 1 if mf == mb else 2
+    # Count per group, then fill.
+    nfill = 0
+    nlines = 0
+    npts = 0
+    for g in range(ngroups):
+        mode_g = mf if g == 0 else mb
+        for t in range(m):
+            if not keep[t] or (ngroups == 2 and front[t] != (g == 0)):
+                continue
+            if mode_g == _MODE_FILL:
+                nfill += 1
+            elif mode_g == _MODE_LINE:
+                nlines += flags2[t, 0] + flags2[t, 1] + flags2[t, 2]
+            else:
+                npts += flags2[t, 0] + flags2[t, 1] + flags2[t, 2]
+    out_tris = np.empty((nfill, 3), np.int64)
+    out_lines = np.empty((nlines, 2), np.int64)
+    out_pts = np.empty(npts, np.int64)
+    runs = np.zeros((ngroups, 3), np.int64)
+    f = 0
+    ln = 0
+    p = 0
+    for g in range(ngroups):
+        mode_g = mf if g == 0 else mb
+        start = f if mode_g == _MODE_FILL else (ln if mode_g == _MODE_LINE else p)
+        for t in range(m):
+            if not keep[t] or (ngroups == 2 and front[t] != (g == 0)):
+                continue
+            a, b, c = tris2[t, 0], tris2[t, 1], tris2[t, 2]
+            if mode_g == _MODE_FILL:
+                out_tris[f, 0] = a
+                out_tris[f, 1] = b
+                out_tris[f, 2] = c
+                f += 1
+            elif mode_g == _MODE_LINE:
+                # Mesa's unfilled stage: edges v2-v0, v0-v1, v1-v2 (flags 2, 0, 1).
+                if flags2[t, 2]:
+                    out_lines[ln, 0] = c
+                    out_lines[ln, 1] = a
+                    ln += 1
+                if flags2[t, 0]:
+                    out_lines[ln, 0] = a
+                    out_lines[ln, 1] = b
+                    ln += 1
+                if flags2[t, 1]:
+                    out_lines[ln, 0] = b
+                    out_lines[ln, 1] = c
+                    ln += 1
+            else:
+                if flags2[t, 0]:
+                    out_pts[p] = a
+                    p += 1
+                if flags2[t, 1]:
+                    out_pts[p] = b
+                    p += 1
+                if flags2[t, 2]:
+                    out_pts[p] = c
+                    p += 1
+        if mode_g == _MODE_FILL:
+            _runs(runs[g], RUN_FILL, start, f - start)
+        elif mode_g == _MODE_LINE:
+            _runs(runs[g], RUN_LINES, start, ln - start)
+        else:
+            _runs(runs[g], RUN_POINTS, start, p - start)
+    return win, out_attrs, out_tris, out_lines, out_pts, runs
+
+
+@njit(cache=True)
+def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range):
+    """Lines of a batch to a window-space run (as triangle_stage)."""
+    lines = assemble_lines(modes, starts)
+    if rflags[RF_FLAT]:
+        cols = np.arange(8)
+        clip, attrs, lines = provoke(clip, attrs, lines, cols)
+    clip2, attrs2, lines2, _ = clip_lines(clip, attrs, lines, planes)
+    win = viewport(clip2, vp, depth_range)
+    runs = np.zeros((1, 3), np.int64)
+    _runs(runs[0], RUN_LINES, 0, lines2.shape[0])
+    return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
+
+
+@njit(cache=True)
+def point_stage(starts, clip, attrs, planes, vp, depth_range):
+    """Points of a batch: a point survives only if its vertex is inside (spec 2.12)."""
+    n = starts[-1]
+    _, code, unusable = outcodes(clip, planes)
+    k = 0
+    for v in range(n):
+        if code[v] == 0 and not unusable[v]:
+            k += 1
+    pts = np.empty(k, np.int64)
+    k = 0
+    for v in range(n):
+        if code[v] == 0 and not unusable[v]:
+            pts[k] = v
+            k += 1
+    win = viewport(clip, vp, depth_range)
+    runs = np.zeros((1, 3), np.int64)
+    _runs(runs[0], RUN_POINTS, 0, k)
+    return (win, attrs, np.empty((0, 3), np.int64), np.empty((0, 2), np.int64), pts, runs)
