@@ -24,6 +24,11 @@ MAX_ALLOCATION : int
     with the same rule.  Default: a quarter of the physical memory (and at
     most half of the address-space limit, ``RLIMIT_AS``, when one is set).
     Read at every call, so it may be changed at any time.
+CHECK_DERIVED_STATE : bool
+    A debugging switch (False by default; the test suite turns it on): every
+    draw that reuses the derived draw-time parameters cached since the last
+    state change (texgl/state/draw.py) also rebuilds them and raises
+    AssertionError if the two differ -- a state change that was not counted.
 MAX_IMAGE_PIXELS : int
     The largest image (width x height) :func:`texgl.imagefile.read_image`
     decodes; larger files (decompression bombs included) are rejected with
@@ -52,5 +57,6 @@ def _default_allocation() -> int:
 
 ERROR_CHECKING = True
 GL1_LAMBDA_SWITCH = False
+CHECK_DERIVED_STATE = False
 MAX_ALLOCATION = _default_allocation()
 MAX_IMAGE_PIXELS = 1 << 27

@@ -341,8 +341,7 @@ def glArrayElement(i):
     if st.batch is None:
         return
     # Attributes set by glArrayElement become current, as with glColor etc. (spec 2.8).
-    st.batch.positions.append(tuple(positions[0]))
-    st.batch.records.append(tuple(records[0].tolist()))
+    st.batch.add(positions[0].tolist(), records[0].tolist())
 
 
 def _array_getters(prefix, get, sized=True, typed=True):

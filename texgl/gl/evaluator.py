@@ -300,8 +300,7 @@ def _emit(op, u, v=None):
         # No vertex map: no vertex.  Outside glBegin/glEnd a vertex has no effect.
         return
     positions, records = got
-    st.batch.positions.append(tuple(positions[0].tolist()))
-    st.batch.records.append(tuple(records[0].tolist()))
+    st.batch.add(positions[0].tolist(), records[0].tolist())
 
 
 def _scalar(op, v, n):

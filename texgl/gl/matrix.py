@@ -88,33 +88,35 @@ glMultTransposeMatrixfARB = glMultTransposeMatrixf
 glMultTransposeMatrixdARB = glMultTransposeMatrixd
 
 
-def _mult_by(op, args, mat):
+def _transform(op, args, method):
+    """glRotate/glTranslate/glScale: convert, check begin/end, apply to the current stack."""
+    vals = [float(a) for a in args]
     if C.outside_begin_end(op, args):
-        _stack(C.current().state).multiply(mat)
+        getattr(_stack(C.current().state), method)(*vals)
 
 
 def glRotatef(angle, x, y, z):
-    _mult_by("glRotatef", (angle, x, y, z), transforms.rotation(float(angle), float(x), float(y), float(z)))
+    _transform("glRotatef", (angle, x, y, z), "rotate")
 
 
 def glRotated(angle, x, y, z):
-    _mult_by("glRotated", (angle, x, y, z), transforms.rotation(float(angle), float(x), float(y), float(z)))
+    _transform("glRotated", (angle, x, y, z), "rotate")
 
 
 def glTranslatef(x, y, z):
-    _mult_by("glTranslatef", (x, y, z), transforms.translation(float(x), float(y), float(z)))
+    _transform("glTranslatef", (x, y, z), "translate")
 
 
 def glTranslated(x, y, z):
-    _mult_by("glTranslated", (x, y, z), transforms.translation(float(x), float(y), float(z)))
+    _transform("glTranslated", (x, y, z), "translate")
 
 
 def glScalef(x, y, z):
-    _mult_by("glScalef", (x, y, z), transforms.scaling(float(x), float(y), float(z)))
+    _transform("glScalef", (x, y, z), "scale")
 
 
 def glScaled(x, y, z):
-    _mult_by("glScaled", (x, y, z), transforms.scaling(float(x), float(y), float(z)))
+    _transform("glScaled", (x, y, z), "scale")
 
 
 glRotate, glTranslate, glScale = glRotated, glTranslated, glScaled

@@ -73,12 +73,18 @@ def _tex_gen(op, coord, pname, values):
     plane[:vals.size] = vals
     # Mesa stores planes as float32.
     plane = plane.astype(np.float32).astype(np.float64)
+    # The unit's plane arrays are replaced, not written into: the assignment
+    # is what tells the draw path the state changed (texgl.state.versioned).
     if p == _OBJECT_P:
-        unit.object_plane[j] = plane
+        planes = unit.object_plane.copy()
+        planes[j] = plane
+        unit.object_plane = planes
     else:
         # p' = p M^-1 (spec 2.11.4), with the modelview current now.
         inv = safe_inverse(st.transform.modelview.top)
-        unit.eye_plane[j] = (plane @ inv).astype(np.float32).astype(np.float64)
+        planes = unit.eye_plane.copy()
+        planes[j] = (plane @ inv).astype(np.float32).astype(np.float64)
+        unit.eye_plane = planes
 
 
 def glTexGeni(coord, pname, param):

@@ -86,9 +86,8 @@ def glEnd():
     if batch is None:
         return C.invalid_operation("glEnd", hint="glEnd without glBegin")
     st.batch = None
-    if batch.positions:
-        positions = np.array(batch.positions, dtype=np.float64)
-        records = np.array(batch.records, dtype=np.float32)
+    if len(batch):
+        positions, records = batch.arrays()
         from ..state.draw import draw
         draw(ctx, batch.mode, positions, records)
     C.check_deferred("glEnd")
@@ -99,8 +98,7 @@ def _emit_vertex(x, y, z, w):
     batch = st.batch
     if batch is None:
         return  # spec 2.6: a vertex outside glBegin/glEnd has undefined effect; ignore it
-    batch.positions.append((x, y, z, w))
-    batch.records.append(st.current.record())
+    batch.add((x, y, z, w), st.current.short_record())
 
 
 def _setter(attr_name, n, fill):

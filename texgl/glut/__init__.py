@@ -213,7 +213,7 @@ def _classic_numpy(size, wire):
         tr.normalize = True
         if stack is not None:
             saved_top = np.array(stack.top, copy=True)
-            stack.load(saved_top @ m)
+            stack.multiply(m)
         else:
             geom = Geometry((rows_times(geom.vertices, m[:3, :3].T) + m[:3, 3]).astype(np.float32),
                             geom.normals, geom.texcoords, geom.parts)

@@ -77,7 +77,11 @@ class DrawParams:
     n_units_total: int = 8
     lighting: object | None = None     # lighting.LightingParams; None: GL_LIGHTING off
     color_sum: bool = False            # add the secondary colour after texturing (spec 3.9)
-    _backend: object = field(default=None, repr=False)   # BackendState, made on first use
+    # Derived once per state (the state layer reuses a DrawParams until the
+    # state changes; the matrices are filled in per draw):
+    _backend: object = field(default=None, repr=False, compare=False)    # BackendState
+    _static: object = field(default=None, repr=False, compare=False)     # front-end constants
+    _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
 
 
 def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.ndarray,
@@ -97,25 +101,30 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
         Per-vertex attributes.
     params : DrawParams
     """
-    c = front_end_constants(params)
-    with np.errstate(all="ignore"):
-        win, attrs, tris, lines, points, runs = FE.process(
-            kind, modes, starts, positions, records, *c)
-    counts = runs[:, 2]
-    if not counts.any():
-        return
-    prims = int(counts[runs[:, 0] == PR.RUN_FILL].sum() + counts[runs[:, 0] == PR.RUN_POINTS].sum()
-                + counts[runs[:, 0] == PR.RUN_LINES].sum() * (2 if params.line_width > 1.0 else 1))
-    k = attrs.shape[1]
     scene = fb.scene
-    scene.reserve(prims, prims * 3 * (k + 2))
+    consts = front_end_constants(params)
+    k = VaryingLayout.width(len(params.units))
+    flat = _flat(params, k)
     row = scene.state_row(backend_state(params, fb))
-    flat = _flat_columns(k, params)
-    n, words = FE.record(win, attrs, flat, tris, lines, points, runs, float(params.line_width),
-                         float(params.point_size), params.fb_height, fb.width, _KIND_CODES, row,
-                         scene.n, scene.n_planes, scene.kind, scene.state, scene.geom, scene.info,
-                         scene.box, scene.planes)
+    args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
+            float(params.point_size), params.fb_height, fb.width, _KIND_CODES)
+    n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
+                       scene.info, scene.box, scene.planes)
+    if n < 0:
+        # The frame's arrays are full: grow them (or run the frame) and draw again.
+        scene.reserve(-n, words)
+        row = scene.state_row(backend_state(params, fb))
+        n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
+                           scene.geom, scene.info, scene.box, scene.planes)
     scene.commit(n, words)
+
+
+def _flat(params: DrawParams, k: int) -> np.ndarray:
+    """The draw's flat columns (:func:`_flat_columns`), made once per state."""
+    got = params._per_matrix.get("flat")
+    if got is None or got.shape[0] != k:
+        got = params._per_matrix["flat"] = _flat_columns(k, params)
+    return got
 
 
 _KIND_CODES = np.array([L.TRIANGLE, L.LINE, L.POINT], np.int64)
@@ -123,31 +132,15 @@ _NO_UNITS = (np.zeros(0, np.int64), np.zeros((0, 4), np.int64), np.zeros((0, 4, 
              np.zeros((0, 4, 4)), np.zeros((0, 4, 4)))
 
 
-def front_end_constants(params: DrawParams) -> tuple:
-    """The per-draw constants of kernels/frontend.process, after its vertex arrays.
-
-    Everything about a light or a texgen plane that does not depend on the
-    vertex is computed here, with the same NumPy expressions the stage
-    functions use (pipeline/lighting.py, texgen.py), so the kernel's results
-    equal theirs.
-    """
-    mv = np.ascontiguousarray(params.modelview, np.float64)
-    proj = np.ascontiguousarray(params.projection, np.float64)
+def _static_constants(params: DrawParams) -> tuple:
+    """The front-end constants that do not depend on the matrices (made once per state)."""
+    if params._static is not None:
+        return params._static
     lit = params.lighting
-    needs_normals = lit is not None or any(
-        u.texgen is not None and u.texgen.needs_normals for u in params.units)
-    normalize = lit.normalize if lit is not None else any(
-        u.texgen is not None and u.texgen.normalize for u in params.units)
-    rescale_on = lit.rescale_normal if lit is not None else any(
-        u.texgen is not None and u.texgen.rescale_normal for u in params.units)
-    if needs_normals:
-        nm, rescale = lighting_stage._normal_matrix(mv)
-        nm3, rescale64 = texgen.normal_matrix(mv)
-    else:
-        nm = np.eye(3, dtype=np.float32)
-        rescale = np.float32(1.0)
-        nm3 = np.eye(3)
-        rescale64 = 1.0
+    texgens = [u.texgen for u in params.units if u.texgen is not None]
+    needs_normals = lit is not None or any(t.needs_normals for t in texgens)
+    normalize = lit.normalize if lit is not None else any(t.normalize for t in texgens)
+    rescale_on = lit.rescale_normal if lit is not None else any(t.rescale_normal for t in texgens)
     lights_f, lights_i, mats, ambient, lflags = lighting_stage.pack_lighting(lit)
     lflags[VX.LG_NORMALIZE] = bool(normalize)
     lflags[VX.LG_RESCALE] = bool(rescale_on) and not normalize
@@ -163,11 +156,9 @@ def front_end_constants(params: DrawParams) -> tuple:
                 modes[i] = [-1 if m is None else int(m) for m in u.texgen.modes]
                 obj[i] = u.texgen.object_planes
                 eye[i] = u.texgen.eye_planes
-        mats4 = np.ascontiguousarray(np.stack([np.asarray(u.matrix, np.float64)
-                                               for u in params.units]))
-        units = (unit_cols, modes, obj, eye, mats4)
+        units = (unit_cols, modes, obj, eye)
     else:
-        units = _NO_UNITS
+        units = _NO_UNITS[:4]
     rflags = np.zeros(PR.RFLAGS, np.int64)
     rflags[PR.RF_FLAT] = params.shade_model == ShadeModel.FLAT
     if params.cull_face is not None:
@@ -175,14 +166,85 @@ def front_end_constants(params: DrawParams) -> tuple:
     rflags[PR.RF_CW] = params.front_face == Winding.CW
     rflags[PR.RF_MODE_FRONT] = int(params.polygon_mode[0])
     rflags[PR.RF_MODE_BACK] = int(params.polygon_mode[1])
-    user = _clip_planes(params)
-    planes = clipping.VIEW_VOLUME_PLANES if user is None else np.ascontiguousarray(
-        np.vstack([clipping.VIEW_VOLUME_PLANES, user]))
-    rflags[PR.RF_NPLANES] = planes.shape[0]
+    nplanes = clipping.VIEW_VOLUME_PLANES.shape[0]
+    if params.clip_planes is not None:
+        nplanes += len(params.clip_planes)
+    rflags[PR.RF_NPLANES] = nplanes
     vp = np.asarray(params.viewport, np.float64)
     dr = np.asarray(params.depth_range, np.float64)
-    return (mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats, ambient, lflags,
-            *units, rflags, planes, vp, dr)
+    params._static = (needs_normals, (lights_f, lights_i, mats, ambient, lflags), units, rflags,
+                      vp, dr)
+    return params._static
+
+
+def _matrix_derived(params: DrawParams, name: str, matrices: tuple, make):
+    """A value derived from the draw's matrices, kept while the same matrix arrays are
+    current (a matrix stack replaces its top array on every change; the cache holds
+    the arrays, so an identical one is the same matrix)."""
+    got = params._per_matrix.get(name)
+    if got is None or len(got[0]) != len(matrices) or any(
+            a is not b for a, b in zip(got[0], matrices)):
+        got = params._per_matrix[name] = (matrices, make())
+    return got[1]
+
+
+def front_end_constants(params: DrawParams) -> tuple:
+    """The per-draw constants of kernels/frontend.process, after its vertex arrays.
+
+    What a light or a texgen plane contributes independently of the vertex
+    is computed once per state (:func:`_static_constants`), with the same
+    NumPy expressions the stage functions use (pipeline/lighting.py,
+    texgen.py), so the kernel's results equal theirs; the normal matrices,
+    texture matrices and clip-space user planes are kept while the same
+    matrices are current.
+    """
+    needs_normals, lighting, units, rflags, vp, dr = _static_constants(params)
+    mv = params.modelview
+    proj = params.projection
+    if needs_normals:
+        nm, rescale, nm3, rescale64 = _matrix_derived(
+            params, "normals", (mv,),
+            lambda: (*lighting_stage._normal_matrix(mv), *texgen.normal_matrix(mv)))
+    else:
+        nm, rescale, nm3, rescale64 = _NO_NORMALS
+    if params.units:
+        mats = tuple(u.matrix for u in params.units)
+        tex_mats = _matrix_derived(params, "texture", mats, lambda: np.ascontiguousarray(
+            np.stack([np.asarray(m, np.float64) for m in mats])))
+    else:
+        tex_mats = _NO_UNITS[4]
+    if params.clip_planes is not None:
+        planes = _matrix_derived(params, "planes", (proj,), lambda: np.ascontiguousarray(
+            np.vstack([clipping.VIEW_VOLUME_PLANES, _clip_planes(params)])))
+    else:
+        planes = clipping.VIEW_VOLUME_PLANES
+    return (mv, proj, nm, rescale, nm3, rescale64, *lighting, *units, tex_mats, rflags, planes,
+            vp, dr)
+
+
+_NO_NORMALS = (np.eye(3, dtype=np.float32), np.float32(1.0), np.eye(3), 1.0)
+
+
+def check_same_state(cached: DrawParams, fresh: DrawParams, fb) -> None:
+    """Raise AssertionError when reused draw parameters differ from a fresh build
+    (texgl.config.CHECK_DERIVED_STATE): a state change that was not counted."""
+    a, b = backend_state(cached, fb), backend_state(fresh, fb)
+    same = (np.array_equal(a.ints, b.ints) and np.array_equal(a.floats, b.floats, equal_nan=True)
+            and all(x is y for x, y in zip(a.blobs, b.blobs)))
+    sa, sb = _static_constants(cached), _static_constants(fresh)
+    same = same and sa[0] == sb[0]
+    for x, y in zip((*sa[1], *sa[2], *sa[3:]), (*sb[1], *sb[2], *sb[3:])):
+        same = same and np.array_equal(x, y, equal_nan=True)
+    same = same and _arrays_equal(cached.clip_planes, fresh.clip_planes)
+    if not same:
+        raise AssertionError("texgl: the cached draw state differs from the GL state "
+                             "(a state change was not counted; see texgl.state.versioned)")
+
+
+def _arrays_equal(x, y) -> bool:
+    if x is None or y is None:
+        return x is None and y is None
+    return np.array_equal(x, y, equal_nan=True)
 
 
 def _clip_planes(params):

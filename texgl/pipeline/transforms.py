@@ -1,43 +1,13 @@
-"""Matrix constructors of the GL transformation calls (spec 2.11.2).
+"""Matrix constructors of glFrustum and glOrtho (spec 2.11.2).
 
-All matrices are float64 4x4 acting on column vectors.
+All matrices are float64 4x4 acting on column vectors.  glRotate,
+glTranslate and glScale build theirs in kernels/matrix.py, where the
+products are.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
-
-
-def rotation(angle_deg: float, x: float, y: float, z: float) -> np.ndarray:
-    """glRotate: rotation by ``angle_deg`` about (x, y, z) (normalised)."""
-    n = math.sqrt(x * x + y * y + z * z)
-    m = np.eye(4)
-    if n == 0.0:
-        return m
-    x, y, z = x / n, y / n, z / n
-    a = math.radians(angle_deg)
-    c, s = math.cos(a), math.sin(a)
-    t = 1.0 - c
-    m[:3, :3] = [
-        [x * x * t + c, x * y * t - z * s, x * z * t + y * s],
-        [y * x * t + z * s, y * y * t + c, y * z * t - x * s],
-        [x * z * t - y * s, y * z * t + x * s, z * z * t + c],
-    ]
-    return m
-
-
-def translation(x: float, y: float, z: float) -> np.ndarray:
-    """glTranslate."""
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
-
-
-def scaling(x: float, y: float, z: float) -> np.ndarray:
-    """glScale."""
-    return np.diag([x, y, z, 1.0])
 
 
 def frustum(l, r, b, t, n, f) -> np.ndarray:

@@ -8,10 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import config
 from ..pipeline import draw as pipeline_draw
 from ..pipeline.fragment_ops import BlendParams, FragmentOpsParams, StencilParams
 from ..pipeline.modes import Face, Primitive
 from . import limits
+from .gl_state import pad_records
+from ..pipeline.vertex import VertexRecord
 
 
 def fragment_ops_params(st) -> FragmentOpsParams:
@@ -43,7 +46,8 @@ def draw_bounds(ctx) -> tuple:
     return (x0, y0, max(x0, x1), max(y0, y1))
 
 
-def draw_params(ctx) -> pipeline_draw.DrawParams:
+def _build_params(ctx) -> pipeline_draw.DrawParams:
+    """Everything a draw needs from the state (the matrices are filled in per draw)."""
     st = ctx.state
     tr, ra = st.transform, st.raster
     units = []
@@ -88,6 +92,63 @@ def draw_params(ctx) -> pipeline_draw.DrawParams:
     )
 
 
+def _state_key(ctx) -> tuple:
+    """The versions of everything :func:`_build_params` reads, except the matrices.
+
+    State groups count their own changes (texgl.state.versioned); a texture
+    object counts its images and parameters.  Colour material first brings
+    the tracked material properties up to date, so a new current colour
+    shows as a material change.
+    """
+    st = ctx.state
+    lt = st.lighting
+    lt.sync_color_material()
+    units = st.texture.units
+    uv = tuple([u.version for u in units])
+    bound = st.__dict__.get("_bound_cache")
+    if bound is None or bound[0] != uv:
+        # The objects the enabled units texture with, until a unit changes.
+        objs = []
+        for u in units:
+            t = u.current_target()
+            if t is not None:
+                objs.append(u.bindings[t])
+        bound = st._bound_cache = (uv, tuple(objs))
+    mats = lt.materials
+    return (st.transform.version, st.raster.version, st.fragment.version, st.fog.version,
+            lt.version, tuple([light.version for light in lt.lights]),
+            mats[Face.FRONT].version, mats[Face.BACK].version, uv, bound[1],
+            tuple([o.version for o in bound[1]]), ctx.framebuffer, config.GL1_LAMBDA_SWITCH)
+
+
+def draw_params(ctx) -> pipeline_draw.DrawParams:
+    """The DrawParams of the current state, rebuilt only when the state changed.
+
+    The cached parameters (and the packed rows the pipeline derives from
+    them, which live on the same object) are reused until a version in
+    :func:`_state_key` moves; the matrices are taken fresh at every draw.
+    With ``texgl.config.CHECK_DERIVED_STATE`` every reuse is checked against a
+    fresh build.
+    """
+    st = ctx.state
+    key = _state_key(ctx)
+    cached = st.__dict__.get("_draw_cache")
+    if cached is None or cached[0] != key:
+        params = _build_params(ctx)
+        st._draw_cache = (key, params)
+    else:
+        params = cached[1]
+        if config.CHECK_DERIVED_STATE:
+            pipeline_draw.check_same_state(params, _build_params(ctx), ctx.framebuffer)
+    tr = st.transform
+    params.modelview = tr.modelview.top
+    params.projection = tr.projection.top
+    units = st.texture.units
+    for u in params.units:
+        u.matrix = units[u.unit].matrix.top
+    return params
+
+
 _KIND = {Primitive.POINTS: 0, Primitive.LINES: 1, Primitive.LINE_LOOP: 1,
          Primitive.LINE_STRIP: 1}          # every other glBegin mode: triangles (2)
 
@@ -127,11 +188,20 @@ def draw_segments(ctx, segments) -> None:
 
 
 def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
-    """Draw a batch: ``positions`` float64 (n, 4), ``records`` float32 (n, VertexRecord.WIDTH)."""
+    """Draw a batch: ``positions`` float64 (n, 4), ``records`` float32 (n, w): the
+    VertexRecord columns up to the last texture unit given (at least unit 0)."""
     n = positions.shape[0]
     if n == 0:
         return
     mode = Primitive(mode)
+    params = draw_params(ctx)
     pipeline_draw.draw_batch(ctx.framebuffer, _KIND.get(mode, 2), np.array([int(mode)], np.int64),
                              np.array([0, n], np.int64), np.ascontiguousarray(positions, np.float64),
-                             np.ascontiguousarray(records, np.float32), draw_params(ctx))
+                             _wide_enough(records, params), params)
+
+
+def _wide_enough(records: np.ndarray, params) -> np.ndarray:
+    """``records`` with the columns of every unit the draw textures with."""
+    need = VertexRecord.TEX0 + 4 * (max((u.unit for u in params.units), default=0) + 1)
+    records = np.ascontiguousarray(records, np.float32)
+    return pad_records(records, need) if records.shape[1] < need else records

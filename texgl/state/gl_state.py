@@ -7,6 +7,8 @@ the frozen parameter objects the pipeline stages take.
 
 from __future__ import annotations
 
+import array
+
 import numpy as np
 
 from ..pipeline.modes import (
@@ -17,10 +19,17 @@ from ..pipeline.pixel_transfer import PixelStore
 from ..pipeline.vertex import VertexRecord
 from . import limits
 from .matrix_stack import MatrixStack
+from .versioned import Versioned
 
 
-class TransformState:
-    """Matrices, viewport, depth range, normal handling, clip planes (spec 2.11-2.12)."""
+class TransformState(Versioned):
+    """Matrices, viewport, depth range, normal handling, clip planes (spec 2.11-2.12).
+
+    The matrix stacks count their own changes; which stack is current is no
+    draw state.
+    """
+
+    _unversioned = frozenset({"matrix_mode"})
 
     def __init__(self, width: int, height: int):
         self.matrix_mode = "modelview"          # 'modelview' | 'projection' | 'texture' | 'color'
@@ -36,6 +45,9 @@ class TransformState:
         self.clip_plane_enabled = [False] * limits.MAX_CLIP_PLANES
 
 
+_DEFAULT_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
+
+
 class CurrentState:
     """Current vertex attributes (spec 2.7)."""
 
@@ -49,21 +61,39 @@ class CurrentState:
         self._record = None
 
     # The per-vertex attribute record glVertex snapshots; rebuilt only after
-    # an attribute changed.
+    # an attribute changed (writers set ``_record = None``, or call changed()).
     def record(self) -> tuple:
+        """The current attributes in VertexRecord layout (VertexRecord.WIDTH floats)."""
         rec = self._record
         if rec is None:
-            # Column layout: texgl.pipeline.vertex.VertexRecord.
+            t = self.texcoords
             rec = (*self.color, *self.secondary_color, *self.normal, self.fog_coord,
-                   *(c for tc in self.texcoords for c in tc))
+                   *t[0], *t[1], *t[2], *t[3], *t[4], *t[5], *t[6], *t[7])
             self._record = rec
         return rec
+
+    def short_record(self) -> tuple:
+        """:meth:`record` cut after the last texture unit whose coordinates are not
+        the default (0, 0, 0, 1): what glVertex stores (draws pad the rest back)."""
+        rec = self._record
+        if rec is None:
+            rec = self.record()
+        short = self.__dict__.get("_short")
+        if short is None or short[0] is not rec:
+            t = self.texcoords
+            units = 1
+            for u in range(len(t) - 1, 0, -1):
+                if tuple(t[u]) != _DEFAULT_TEXCOORD:
+                    units = u + 1
+                    break
+            short = self._short = (rec, rec[:VertexRecord.TEX0 + 4 * units])
+        return short[1]
 
     def changed(self) -> None:
         self._record = None
 
 
-class RasterState:
+class RasterState(Versioned):
     """Points, lines, polygons and shading (spec 3.3-3.5, 2.14.7)."""
 
     def __init__(self):
@@ -84,7 +114,7 @@ class RasterState:
         self.polygon_smooth = False
 
 
-class FragmentState:
+class FragmentState(Versioned):
     """Per-fragment operations and framebuffer control (spec 4.1-4.2)."""
 
     def __init__(self, width: int, height: int):
@@ -121,7 +151,7 @@ class FragmentState:
         self.read_buffer = 0x0404
 
 
-class FogState:
+class FogState(Versioned):
     """Fog (spec 3.10)."""
 
     def __init__(self):
@@ -218,14 +248,57 @@ class RasterPosState:
 class ImmediateBatch:
     """Vertices collected between glBegin and glEnd.
 
-    glVertex appends the position and a reference to the current attribute
-    record; the arrays are built once, at glEnd.
+    glVertex appends the position and the current attribute record to two
+    flat C arrays (``array.array``: a C-level copy per vertex); glEnd views
+    them as the (n, 4) float64 positions and (n, VertexRecord.WIDTH) float32
+    records of the batch without converting value by value.
     """
+
+    __slots__ = ("mode", "positions", "records", "width")
 
     def __init__(self, mode: Primitive):
         self.mode = mode
-        self.positions: list = []
-        self.records: list = []
+        self.positions = array.array("d")
+        self.records = array.array("f")
+        self.width = 0
+
+    def add(self, position, record) -> None:
+        """Append one vertex: ``position`` 4 floats, ``record`` a VertexRecord prefix
+        (colours, normal, fog coordinate and the texture units up to the last one in
+        use).  A wider record than the batch's so far widens the batch."""
+        n = len(self.positions) // 4
+        self.positions.extend(position)
+        if n and len(record) != self.width:
+            self._widen(max(len(record), self.width))
+            record = tuple(record) + _DEFAULT_TEXCOORD * ((self.width - len(record)) // 4)
+        elif not n:
+            self.width = len(record)
+        self.records.extend(record)
+
+    def _widen(self, width: int) -> None:
+        old = np.frombuffer(self.records, np.float32).reshape(-1, self.width)
+        self.records = array.array("f", pad_records(old, width).tobytes())
+        self.width = width
+
+    def __len__(self) -> int:
+        return len(self.positions) // 4
+
+    def arrays(self):
+        """(positions float64 (n, 4), records float32 (n, width)), copies."""
+        pos = np.frombuffer(self.positions, np.float64).reshape(-1, 4).copy()
+        rec = np.frombuffer(self.records, np.float32).reshape(-1, self.width).copy()
+        return pos, rec
+
+
+def pad_records(records: np.ndarray, width: int) -> np.ndarray:
+    """Records widened to ``width`` columns, the texture units added at their default."""
+    n, w = records.shape
+    if w >= width:
+        return records
+    out = np.empty((n, width), np.float32)
+    out[:, :w] = records
+    out[:, w:] = np.tile(np.asarray(_DEFAULT_TEXCOORD, np.float32), (width - w) // 4)
+    return out
 
 
 class GLState:

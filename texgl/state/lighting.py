@@ -14,6 +14,7 @@ from __future__ import annotations
 from ..pipeline import lighting as pl
 from ..pipeline.modes import Face
 from . import limits
+from .versioned import Versioned
 
 #: glColorMaterial modes -> the material attributes they track.
 COLOR_MATERIAL_ATTRS = {
@@ -28,7 +29,7 @@ _PL_INDEX = {"emission": pl.EMISSION, "ambient": pl.AMBIENT, "diffuse": pl.DIFFU
              "specular": pl.SPECULAR}
 
 
-class Light:
+class Light(Versioned):
     """One light source (spec 2.14.2, table 2.10); position and spot direction in eye space."""
 
     def __init__(self, index: int):
@@ -52,7 +53,7 @@ class Light:
                                self.quadratic_attenuation))
 
 
-class MaterialState:
+class MaterialState(Versioned):
     """One face's material (spec 2.14.2, table 2.10)."""
 
     def __init__(self):
@@ -67,7 +68,7 @@ class MaterialState:
         return pl.Material(self.ambient, self.diffuse, self.specular, self.emission, self.shininess)
 
 
-class LightingState:
+class LightingState(Versioned):
     """GL_LIGHTING and everything it uses.
 
     Parameters
@@ -104,7 +105,9 @@ class LightingState:
     def color_material(self, value: bool) -> None:
         # The tracked properties keep the colour they had while tracking.
         self.sync_color_material()
-        self._color_material = bool(value)
+        if self._color_material != bool(value):
+            self._color_material = bool(value)
+            self._bump()
         self.sync_color_material()
 
     def set_color_material(self, face: Face, mode: str) -> None:

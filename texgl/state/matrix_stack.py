@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..pipeline.kernels import matrix as K
+
 
 class MatrixStack:
     """A stack of 4x4 float64 matrices acting on column vectors (v' = M @ v).
@@ -33,7 +35,23 @@ class MatrixStack:
         self.version += 1
 
     def multiply(self, m: np.ndarray) -> None:
-        self._stack[-1] = self._stack[-1] @ m
+        """top = top @ m (each product summed left to right: kernels/matrix.py)."""
+        self._stack[-1] = K.multiply(self._stack[-1], np.ascontiguousarray(m, np.float64))
+        self.version += 1
+
+    def translate(self, x: float, y: float, z: float) -> None:
+        """glTranslate: top = top @ T(x, y, z)."""
+        self._stack[-1] = K.translate(self._stack[-1], x, y, z)
+        self.version += 1
+
+    def rotate(self, angle: float, x: float, y: float, z: float) -> None:
+        """glRotate: top = top @ R(angle, axis)."""
+        self._stack[-1] = K.rotate(self._stack[-1], angle, x, y, z)
+        self.version += 1
+
+    def scale(self, x: float, y: float, z: float) -> None:
+        """glScale: top = top @ S(x, y, z)."""
+        self._stack[-1] = K.scale(self._stack[-1], x, y, z)
         self.version += 1
 
     def push(self) -> bool:

@@ -31,6 +31,7 @@ from ..pipeline.texture_format import TexFormat
 from ..pipeline.texture_sample import SamplerParams, pack_levels
 from . import limits
 from .matrix_stack import MatrixStack
+from .versioned import Versioned
 
 __all__ = ["TextureImage", "TextureObject", "TextureUnit", "TextureState", "UnitSetup",
            "CUBE_FACES", "MIPMAP_FILTERS"]
@@ -258,12 +259,13 @@ class UnitSetup:
 
 
 _S, _O, _F = CombineSource, CombineOperand, CombineFunc
+_BY_PRECEDENCE = tuple(sorted(TextureTarget, reverse=True))
 # Default OBJECT_PLANE / EYE_PLANE rows for s, t, r, q (spec table 6.16).
 _DEFAULT_PLANES = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0),
                    (0.0, 0.0, 0.0, 0.0))
 
 
-class TextureUnit:
+class TextureUnit(Versioned):
     """One texture unit's state (spec 3.8.13-3.8.15 and the texture matrix).
 
     Attributes
@@ -328,8 +330,9 @@ class TextureUnit:
 
     def current_target(self):
         """The enabled target of highest precedence (cube > 3D > 2D > 1D), or None."""
-        for t in sorted(TextureTarget, reverse=True):
-            if self.enabled[t]:
+        enabled = self.enabled
+        for t in _BY_PRECEDENCE:
+            if enabled[t]:
                 return t
         return None
 

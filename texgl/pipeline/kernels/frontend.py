@@ -1,10 +1,15 @@
-"""The front end of a draw: two kernel calls between the GL call and the deferred frame.
+"""The front end of a draw: one kernel call between the GL call and the deferred frame.
+
+:func:`draw` runs
 
 1. :func:`process` -- the vertex stage (kernels/vertex.py) and the
    primitive stage (kernels/primitives.py): window-space vertices and runs
    of primitives, in drawing order;
 2. :func:`record` -- primitive set-up (kernels/setup.py) of every run into
-   the frame's arrays, after the caller has made room for them.
+   the frame's arrays,
+
+and returns how much it wrote, or how much room it would need when the
+frame's arrays are too small (the caller grows them and calls again).
 """
 
 from __future__ import annotations
@@ -156,3 +161,37 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, 
         n += a
         w += b
     return n, w
+
+
+@njit(cache=True, error_model="numpy")
+def _needs(runs, wide):
+    prims = 0
+    for r in range(runs.shape[0]):
+        c = runs[r, 2]
+        prims += 2 * c if (wide and runs[r, 0] == RUN_LINES) else c
+    return prims
+
+
+@njit(cache=True, error_model="numpy")
+def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
+         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
+         tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_size, hs, width,
+         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words):
+    """:func:`process` then :func:`record` into the frame's arrays.
+
+    Returns ``(primitives, plane words)`` written, or ``(-primitives needed,
+    plane words needed)`` with nothing written when the arrays lack room.
+    """
+    win, attrs, tris, lines, points, runs = process(
+        kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
+        lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
+        tex_mats, rflags, planes, vp, depth_range)
+    prims = _needs(runs, line_width > 1.0)
+    words = prims * 3 * (attrs.shape[1] + 2)
+    if prims == 0:
+        return 0, 0
+    if start + prims > kinds.shape[0] or pstart + words > plane_words.shape[0]:
+        return -prims, words
+    return record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
+                  kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes,
+                  plane_words)
