@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import inspect
+import warnings
+
 import numpy as np
 
 from .gl import _context
@@ -9,8 +12,20 @@ from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import GLState
 
 
+def _bits(value, name: str, on: int, allowed: tuple) -> int:
+    """A buffer request (bool, or a bit count) as a bit count."""
+    if value is True:
+        return on
+    if value is False or value is None:
+        return 0
+    if isinstance(value, (int, np.integer)) and int(value) in allowed:
+        return int(value)
+    raise ValueError(f"texgl.Context: {name} must be True, False or one of "
+                     f"{', '.join(map(str, allowed))} bits, got {value!r}")
+
+
 class Context:
-    """An offscreen RGBA8 colour buffer with 24-bit depth and 8-bit stencil.
+    """An offscreen framebuffer (RGB8, optional alpha, depth, stencil, accumulation).
 
     The context becomes current when created.  Each context has its own GL
     state and its own texture objects.
@@ -19,6 +34,22 @@ class Context:
     ----------
     width, height : int
         Size of the framebuffer in pixels (1 to 16384).
+    alpha : bool or int, keyword-only
+        Destination alpha: True (8 bits, the default) or False/0.  Without
+        alpha, destination alpha reads as 1 and written alpha is dropped.
+    depth : bool or int, keyword-only
+        Depth buffer: True (24 bits, the default), False/0 (no buffer: the
+        depth test passes and writes nothing), 16, 24 or 32 bits.
+    stencil : bool or int, keyword-only
+        Stencil buffer: True (8 bits, the default) or False/0 (no buffer).
+    accum : bool or int, keyword-only
+        Accumulation buffer: False (the default), True (16 bits per
+        channel, as Mesa's) or 16.
+
+    The bits are kept as ``alpha_bits``, ``depth_bits``, ``stencil_bits`` and
+    ``accum_bits`` (per channel) and reported by glGetIntegerv(GL_ALPHA_BITS,
+    GL_DEPTH_BITS, GL_STENCIL_BITS, GL_ACCUM_*_BITS).  texgl.GLUT chooses
+    them from glutInitDisplayMode as freeglut on Mesa does.
 
     Examples
     --------
@@ -30,15 +61,47 @@ class Context:
     [0, 0, 255, 255]
     """
 
-    def __init__(self, width: int, height: int):
-        width, height = int(width), int(height)
-        if not (1 <= width <= 16384 and 1 <= height <= 16384):
-            raise ValueError(f"context size must be 1..16384 per side, got {width}x{height}")
+    def __init__(self, width: int, height: int, *, alpha=True, depth=True, stencil=True,
+                 accum=False):
+        width, height = _size(width, height)
+        self.alpha_bits = _bits(alpha, "alpha", 8, (0, 8))
+        self.depth_bits = _bits(depth, "depth", 24, (0, 16, 24, 32))
+        self.stencil_bits = _bits(stencil, "stencil", 8, (0, 8))
+        self.accum_bits = _bits(accum, "accum", 16, (0, 16))
+        #: GL_DOUBLEBUFFER: False for a plain context; GLUT sets it for GLUT_DOUBLE
+        #: windows (texgl has one colour buffer, glutSwapBuffers ends the frame).
+        self.doublebuffer = False
         self.width = width
         self.height = height
-        self.framebuffer = Framebuffer(width, height)
+        self.framebuffer = self._new_framebuffer(width, height)
         self.state = GLState(width, height)
         self.make_current()
+
+    @property
+    def buffer_bits(self) -> dict:
+        """The bits asked for, as the keyword arguments Framebuffer takes."""
+        return dict(alpha_bits=self.alpha_bits, depth_bits=self.depth_bits,
+                    stencil_bits=self.stencil_bits, accum_bits=self.accum_bits)
+
+    def _new_framebuffer(self, width: int, height: int):
+        bits = self.buffer_bits
+        params = inspect.signature(Framebuffer).parameters
+        if all(k in params for k in bits):
+            return Framebuffer(width, height, **bits)
+        # The framebuffer in this tree is always RGBA8 + D24 + S8 without an
+        # accumulation buffer: say so when the context asked for another layout.
+        if bits != dict(alpha_bits=8, depth_bits=24, stencil_bits=8, accum_bits=0):
+            warnings.warn("texgl does not implement framebuffers other than RGBA8 with "
+                          "24-bit depth and 8-bit stencil yet: rendering with those "
+                          f"(asked for {bits})", RuntimeWarning, stacklevel=3)
+        return Framebuffer(width, height)
+
+    def resize(self, width: int, height: int) -> None:
+        """Give the context a new framebuffer of ``width`` x ``height`` (contents undefined)
+        with the same buffers; the GL state is kept (a GLUT window being resized)."""
+        width, height = _size(width, height)
+        self.framebuffer = self._new_framebuffer(width, height)
+        self.width, self.height = width, height
 
     def make_current(self) -> "Context":
         """Make this context current; returns it."""
@@ -61,3 +124,10 @@ class Context:
 
     def __repr__(self):
         return f"<texgl.Context {self.width}x{self.height}{' (current)' if self.is_current else ''}>"
+
+
+def _size(width, height) -> tuple:
+    width, height = int(width), int(height)
+    if not (1 <= width <= 16384 and 1 <= height <= 16384):
+        raise ValueError(f"context size must be 1..16384 per side, got {width}x{height}")
+    return width, height

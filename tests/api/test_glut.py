@@ -293,7 +293,7 @@ def test_glut_init_needs_no_display(monkeypatch):
     assert win == 1 and G.glutGetWindow() == 1
     assert (G.glutGet(G.GLUT_WINDOW_WIDTH), G.glutGet(G.GLUT_WINDOW_HEIGHT)) == (40, 30)
     assert G.glutGet(G.GLUT_WINDOW_DOUBLEBUFFER) == 1
-    assert G.glutGet(G.GLUT_WINDOW_DEPTH_SIZE) == 24
+    assert G.glutGet(G.GLUT_WINDOW_DEPTH_SIZE) == 32        # no stencil asked: Mesa gives Z32
     ctx = texgl.gl._context.current()
     assert (ctx.width, ctx.height) == (40, 30)
     assert G.glutGet(G.GLUT_ELAPSED_TIME) == 0

@@ -1,29 +1,50 @@
 """Headless GLUT windows and main loop, with freeglut 3.x's semantics where they apply.
 
 A window is a :class:`texgl.Context` of the window's size; no display, X
-server or GPU is involved.  :func:`glutMainLoop` runs a *bounded* event loop:
+server or GPU is involved.  Its buffers follow glutInitDisplayMode as
+freeglut on Mesa (GLX, Xvfb) gives them: alpha only with GLUT_ALPHA, a
+stencil buffer only with GLUT_STENCIL, a depth buffer with GLUT_DEPTH or
+GLUT_STENCIL (24 bits next to a stencil buffer, 32 bits without one), an
+accumulation buffer (16 bits per channel) only with GLUT_ACCUM.
 
-1. Each window first gets its reshape callback (the default sets
-   glViewport(0, 0, w, h), as freeglut's does) and then its display callback
-   (the first expose).
-2. Then, per iteration, as freeglut's glutMainLoopEvent: expired timers fire
-   in order of their due time, pending reshapes and posted redisplays
-   (glutPostRedisplay) run, then the idle callback.
-3. The loop stops once ``TEXGL_GLUT_FRAMES`` (default 1) iterations have
-   displayed something, or when nothing can happen any more (no idle
-   callback, no timer, no redisplay), or after 100 idle calls in a row
-   without a redisplay, or when glutLeaveMainLoop is called.
-4. Every window's image is written to ``TEXGL_GLUT_OUTPUT`` if it is set (a
-   PNG path; windows after the first add ``-<window id>`` before the suffix).
-5. The windows are then closed as if by the user: close callbacks run, and
+:func:`glutMainLoop` runs freeglut's loop (fg_main.c) in *virtual time*:
+
+1. Each pass (:func:`glutMainLoopEvent`) fires the timers that are due when
+   the pass starts, in order of due time -- not the ones they arm, so a
+   timer re-arming itself with 0 ms cannot starve the loop (freeglut's
+   fghCheckTimers compares against the time taken once, at the start) --
+   then does each window's pending work: a new window gets its reshape
+   callback (the default one sets glViewport(0, 0, w, h), as freeglut's),
+   its visibility / window-status callback (visible, as at X's MapNotify),
+   then its display callback; later a pending reshape (glutReshapeWindow),
+   then a posted redisplay (glutPostRedisplay).
+2. After each pass the idle callback runs if there is one; otherwise, when
+   only timers are left, the clock jumps to the next due time.
+3. A *frame* ends at glutSwapBuffers, or at the end of a display callback
+   that did not swap.  Each frame advances GLUT_ELAPSED_TIME by
+   ``TEXGL_GLUT_FRAME_MS`` (default 16); the window's image is kept.
+4. The loop stops after ``TEXGL_GLUT_FRAMES`` frames (default 1), when
+   glutLeaveMainLoop is called, when nothing can happen any more, or after
+   100 idle calls in a row without a frame.  A program that drives its own
+   loop with glutMainLoopEvent is stopped the same way: after the last
+   frame the images are saved and the process exits with status 0.
+5. Every window's last frame is written to ``TEXGL_GLUT_OUTPUT`` if it is
+   set (a PNG path; windows after the first add ``-<window id>`` before the
+   suffix).  Saved images are opaque, as a window on screen is (alpha
+   255); ``TEXGL_GLUT_KEEP_ALPHA=1`` keeps the framebuffer's alpha.
+6. The windows are then closed as if by the user: close callbacks run, and
    with freeglut's default GLUT_ACTION_ON_WINDOW_CLOSE = GLUT_ACTION_EXIT the
    process exits with status 0 (``SystemExit(0)``, as freeglut calls
    exit(0)); with GLUT_ACTION_GLUTMAINLOOP_RETURNS or
    GLUT_ACTION_CONTINUE_EXECUTION glutMainLoop returns.
 
+An exception raised by a callback is printed with its traceback and the
+loop goes on, as with PyOpenGL on Linux (callbacks are called through
+ctypes, which prints and ignores the exception).  SystemExit and
+KeyboardInterrupt still end the program.
+
 Time is virtual so runs are reproducible: GLUT_ELAPSED_TIME starts at 0 at
-glutInit, advances by ``TEXGL_GLUT_FRAME_MS`` (default 16) per displayed
-frame and jumps to a timer's due time when only timers are left.
+glutInit and moves only as said above.
 
 No input events are ever generated: keyboard, special, mouse and motion
 callbacks are stored (and returned by tests' introspection) but never
@@ -41,6 +62,7 @@ from __future__ import annotations
 import heapq
 import os
 import sys
+import traceback
 from dataclasses import dataclass, field
 
 from ..gl import _context as C
@@ -149,9 +171,13 @@ class Window:
     needs_reshape: bool = True
     needs_display: bool = True
     visible: bool = True
-    cursor: int = 0
-    frames: int = 0          # display callbacks run
+    cursor: int = 100        # GLUT_CURSOR_INHERIT, freeglut's default
+    frames: int = 0          # frames ended (swaps, or display callbacks that did not swap)
     swaps: int = 0           # glutSwapBuffers calls
+    started: bool = False    # had its first reshape / visibility / display
+    in_display: bool = False
+    swapped: bool = False    # glutSwapBuffers called during the current display callback
+    image: object = None     # the last frame, (h, w, 4) uint8 top row first
 
     @property
     def width(self) -> int:
@@ -191,6 +217,10 @@ class _Glut:
         self.options = {}
         self.running = False
         self.leave = False
+        self.frames = 0                 # frames ended, all windows
+        self.own_loop = False           # the program calls glutMainLoopEvent itself
+        self.frames_wanted = 1          # TEXGL_GLUT_FRAMES
+        self.frame_ms = 16              # TEXGL_GLUT_FRAME_MS
         self.context_version = (1, 0)
         self.context_flags = 0
         self.context_profile = 0
@@ -290,8 +320,15 @@ def glutInitDisplayMode(mode):
 
 
 def glutInitDisplayString(string):
-    """Accepted; texgl windows are always RGBA8 with 24-bit depth and 8-bit stencil."""
+    """Kept, not parsed: glutInitDisplayMode alone decides texgl windows' buffers.
+
+    Warns, since a program that relies on the string gets other buffers than
+    it asked for.
+    """
+    import warnings
     _G.options["display_string"] = _str(string)
+    warnings.warn("texgl does not implement glutInitDisplayString: the window's buffers "
+                  "follow glutInitDisplayMode", RuntimeWarning, stacklevel=2)
 
 
 def glutInitWindowSize(width, height):
@@ -335,13 +372,34 @@ def glutCreateWindow(title):
     w, h = _G.init_size
     if w <= 0 or h <= 0:
         w, h = 300, 300
-    ctx = Context(w, h)
+    ctx = Context(w, h, **buffers_for_mode(_G.display_mode))
+    ctx.doublebuffer = bool(_G.display_mode & GLUT_DOUBLE)
     win = Window(_G.next_window, _str(title), ctx, _G.init_pos[0], _G.init_pos[1],
                  _G.display_mode)
     _G.windows[win.id] = win
     _G.next_window += 1
     _G.current = win.id
     return win.id
+
+
+def buffers_for_mode(mode: int) -> dict:
+    """texgl.Context keywords for a glutInitDisplayMode, as freeglut on Mesa chooses.
+
+    freeglut asks GLX for alpha, depth, stencil and accumulation bits only
+    when GLUT_ALPHA, GLUT_DEPTH, GLUT_STENCIL, GLUT_ACCUM are set; Mesa's
+    software visuals (Xvfb) then give: alpha 8 or 0; depth 24 next to a
+    stencil buffer (also when only GLUT_STENCIL is set), 32 alone, 0 without
+    either; stencil 8 or 0; accumulation 16 bits per channel or none.
+    Colour-index windows do not exist there (freeglut exits).
+    """
+    mode = int(mode)
+    if mode & GLUT_INDEX:
+        freeglut_error(" ERROR:  Internal error <FBConfig with necessary capabilities not found> "
+                       "in function fgOpenWindow")
+    stencil = 8 if mode & GLUT_STENCIL else 0
+    depth = 24 if stencil else 32 if mode & GLUT_DEPTH else 0
+    return dict(alpha=8 if mode & GLUT_ALPHA else 0, depth=depth, stencil=stencil,
+                accum=16 if mode & GLUT_ACCUM else 0)
 
 
 def glutDestroyWindow(window):
@@ -354,7 +412,7 @@ def glutDestroyWindow(window):
         prev = _G.current
         _G.current = win.id
         win.context.make_current()
-        cb()
+        _call(cb)
         _G.current = prev
     if C.peek() is win.context:
         C.set_current(None)
@@ -395,9 +453,7 @@ def glutReshapeWindow(width, height):
     w, h = int(width), int(height)
     if (w, h) == (win.width, win.height) or w <= 0 or h <= 0:
         return
-    from ..pipeline.framebuffer import Framebuffer
-    win.context.framebuffer = Framebuffer(w, h)
-    win.context.width, win.context.height = w, h
+    win.context.resize(w, h)
     win.needs_reshape = True
     win.needs_display = True
 
@@ -455,9 +511,12 @@ def glutPostWindowRedisplay(window):
 
 
 def glutSwapBuffers():
-    """End of a double-buffered frame: flushes; the image is the window's colour buffer."""
+    """End of a frame: the window's image is kept (texgl has one colour buffer)."""
     win = _window("glutSwapBuffers")
     win.swaps += 1
+    if win.in_display:
+        win.swapped = True
+    _end_frame(win)
 
 
 def glutIgnoreKeyRepeat(ignore):
@@ -469,8 +528,15 @@ def glutSetKeyRepeat(mode):
 
 
 def glutGetModifiers():
-    """freeglut warns and returns -1 outside an input callback; there are no input callbacks here."""
-    return -1
+    """Outside an input callback freeglut warns and returns 0; texgl calls no input callbacks."""
+    print(f"freeglut ({_program()}): glutGetModifiers() called outside an input callback",
+          file=sys.stderr)
+    return 0
+
+
+def _program() -> str:
+    from . import geometry
+    return geometry.PROGRAM_NAME
 
 
 # --- callbacks ------------------------------------------------------------------------
@@ -585,12 +651,14 @@ glutMenuStateFunc = glutMenuStatusFunc
 # --- queries -------------------------------------------------------------------------------
 
 def glutGet(what):
-    """freeglut's glutGet for the states a headless window has; -1 for others.
+    """freeglut's glutGet (fg_state.c) for a headless window; -1 for unknown states.
 
-    Window sizes and positions, the visual (RGBA8, 24-bit depth, 8-bit
-    stencil, double buffering as requested), the init values,
-    GLUT_ELAPSED_TIME (virtual ms), GLUT_SCREEN_* (:data:`SCREEN_SIZE`),
-    GLUT_INIT_STATE, GLUT_WINDOW_NUM_CHILDREN/PARENT (0), GLUT_VERSION.
+    Window sizes and positions; the visual of the window's context (8-bit
+    RGB, its alpha, depth, stencil and accumulation bits, double buffering);
+    the init values; GLUT_ELAPSED_TIME (virtual ms); GLUT_SCREEN_*
+    (:data:`SCREEN_SIZE`); GLUT_INIT_STATE; GLUT_WINDOW_NUM_CHILDREN/PARENT (0);
+    GLUT_WINDOW_CURSOR (GLUT_CURSOR_INHERIT until glutSetCursor); GLUT_VERSION.
+    The layer states (800-805) are glutLayerGet's: freeglut warns and returns -1.
     """
     what = int(what)
     if what == GLUT_INIT_STATE:
@@ -608,41 +676,84 @@ def glutGet(what):
             GLUT_INIT_FLAGS: _G.context_flags, GLUT_INIT_PROFILE: _G.context_profile,
             GLUT_SCREEN_WIDTH: SCREEN_SIZE[0], GLUT_SCREEN_HEIGHT: SCREEN_SIZE[1],
             GLUT_SCREEN_WIDTH_MM: SCREEN_SIZE_MM[0], GLUT_SCREEN_HEIGHT_MM: SCREEN_SIZE_MM[1],
-            GLUT_DISPLAY_MODE_POSSIBLE: 1, GLUT_MENU_NUM_ITEMS:
-                len(_menu().entries) if _menu() else 0}
+            GLUT_DISPLAY_MODE_POSSIBLE: int(not _G.display_mode & GLUT_INDEX),
+            GLUT_RENDERING_CONTEXT: _G.options.get(GLUT_RENDERING_CONTEXT,
+                                                   GLUT_CREATE_NEW_CONTEXT),
+            GLUT_MENU_NUM_ITEMS: len(_menu().entries) if _menu() else 0}
     if what in init:
         return init[what]
     win = _G.windows.get(_G.current)
     if win is None:
-        return 0 if what in _WINDOW_STATES else -1
+        return 0 if what in _WINDOW_STATES else _unknown_get(what)
     mode = win.display_mode
+    ctx = win.context
     values = {
-        GLUT_WINDOW_X: max(win.x, 0), GLUT_WINDOW_Y: max(win.y, 0),
+        GLUT_WINDOW_X: win.x, GLUT_WINDOW_Y: win.y,
         GLUT_WINDOW_WIDTH: win.width, GLUT_WINDOW_HEIGHT: win.height,
-        GLUT_WINDOW_BUFFER_SIZE: 32, GLUT_WINDOW_STENCIL_SIZE: 8, GLUT_WINDOW_DEPTH_SIZE: 24,
+        GLUT_WINDOW_BUFFER_SIZE: 24 + ctx.alpha_bits, GLUT_WINDOW_STENCIL_SIZE: ctx.stencil_bits,
+        GLUT_WINDOW_DEPTH_SIZE: ctx.depth_bits,
         GLUT_WINDOW_RED_SIZE: 8, GLUT_WINDOW_GREEN_SIZE: 8, GLUT_WINDOW_BLUE_SIZE: 8,
-        GLUT_WINDOW_ALPHA_SIZE: 8, GLUT_WINDOW_ACCUM_RED_SIZE: 0,
-        GLUT_WINDOW_ACCUM_GREEN_SIZE: 0, GLUT_WINDOW_ACCUM_BLUE_SIZE: 0,
-        GLUT_WINDOW_ACCUM_ALPHA_SIZE: 0,
+        GLUT_WINDOW_ALPHA_SIZE: ctx.alpha_bits, GLUT_WINDOW_ACCUM_RED_SIZE: ctx.accum_bits,
+        GLUT_WINDOW_ACCUM_GREEN_SIZE: ctx.accum_bits, GLUT_WINDOW_ACCUM_BLUE_SIZE: ctx.accum_bits,
+        GLUT_WINDOW_ACCUM_ALPHA_SIZE: ctx.accum_bits,
         GLUT_WINDOW_DOUBLEBUFFER: int(bool(mode & GLUT_DOUBLE)),
         GLUT_WINDOW_RGBA: int(not mode & GLUT_INDEX), GLUT_WINDOW_PARENT: 0,
         GLUT_WINDOW_NUM_CHILDREN: 0, GLUT_WINDOW_COLORMAP_SIZE: 0,
         GLUT_WINDOW_NUM_SAMPLES: 0, GLUT_WINDOW_STEREO: 0, GLUT_WINDOW_CURSOR: win.cursor,
         GLUT_WINDOW_FORMAT_ID: 0, GLUT_WINDOW_BORDER_WIDTH: 0, GLUT_WINDOW_HEADER_HEIGHT: 0,
     }
-    return values.get(what, -1)
+    return values[what] if what in values else _unknown_get(what)
+
+
+def _unknown_get(what: int) -> int:
+    print(f"freeglut ({_program()}): glutGet(): missing enum handle {what}", file=sys.stderr)
+    return -1
 
 
 _WINDOW_STATES = set(range(GLUT_WINDOW_X, GLUT_WINDOW_FORMAT_ID + 1))
 
+#: glutDeviceGet values: a keyboard and a 3-button mouse, as a headless
+#: stand-in for a desktop (freeglut 3.4 under Xvfb reports the server's
+#: pointer-map size, 10, for GLUT_NUM_MOUSE_BUTTONS); key repeat on (X's
+#: default); no spaceball, dial box, tablet or joystick.
+DEVICES = {
+    GLUT_HAS_KEYBOARD: 1, GLUT_HAS_MOUSE: 1, GLUT_NUM_MOUSE_BUTTONS: 3,
+    GLUT_HAS_SPACEBALL: 0, GLUT_NUM_SPACEBALL_BUTTONS: 0,
+    GLUT_HAS_DIAL_AND_BUTTON_BOX: 0, GLUT_NUM_DIALS: 0, GLUT_NUM_BUTTON_BOX_BUTTONS: 0,
+    GLUT_HAS_TABLET: 0, GLUT_NUM_TABLET_BUTTONS: 0,
+    GLUT_HAS_JOYSTICK: 0, GLUT_OWNS_JOYSTICK: 0, GLUT_JOYSTICK_BUTTONS: 0,
+    GLUT_JOYSTICK_AXES: 0, GLUT_JOYSTICK_POLL_RATE: 0,
+}
+
 
 def glutDeviceGet(what):
-    """No input devices exist headless: every count and flag is 0."""
-    return 0
+    """Input-device queries (freeglut fg_state.c); see :data:`DEVICES`.
+
+    GLUT_DEVICE_IGNORE_KEY_REPEAT and GLUT_DEVICE_KEY_REPEAT report what
+    glutIgnoreKeyRepeat / glutSetKeyRepeat set (defaults 0 and
+    GLUT_KEY_REPEAT_ON).  Unknown queries warn and return -1, as freeglut.
+    """
+    what = int(what)
+    if what == GLUT_DEVICE_IGNORE_KEY_REPEAT:
+        return int(bool(_G.options.get("ignore_key_repeat", 0)))
+    if what == GLUT_DEVICE_KEY_REPEAT:
+        return _G.options.get("key_repeat", GLUT_KEY_REPEAT_ON)
+    if what in DEVICES:
+        return DEVICES[what]
+    print(f"freeglut ({_program()}): glutDeviceGet(): missing enum handle {what}",
+          file=sys.stderr)
+    return -1
 
 
 def glutLayerGet(what):
-    return 0
+    """No overlays (freeglut): GLUT_NORMAL in use, nothing damaged; -1 for unknown queries."""
+    what = int(what)
+    values = {GLUT_OVERLAY_POSSIBLE: 0, GLUT_LAYER_IN_USE: GLUT_NORMAL, GLUT_HAS_OVERLAY: 0,
+              GLUT_TRANSPARENT_INDEX: 0, GLUT_NORMAL_DAMAGED: 0, GLUT_OVERLAY_DAMAGED: -1}
+    if what in values:
+        return values[what]
+    print(f"freeglut ({_program()}): glutLayerGet(): missing enum handle {what}", file=sys.stderr)
+    return -1
 
 
 def glutExtensionSupported(name):
@@ -672,23 +783,64 @@ def _env_int(name, default):
         return default
 
 
+def _call(cb, *args) -> None:
+    """Run a callback; an exception is printed and swallowed, as ctypes does for
+    PyOpenGL's GLUT callbacks on Linux ("Exception ignored on calling ctypes
+    callback function"), so the loop goes on."""
+    try:
+        cb(*args)
+    except Exception:
+        print(f"Exception ignored on calling GLUT callback function: {cb!r}", file=sys.stderr)
+        traceback.print_exc()
+
+
+def _end_frame(win: Window) -> None:
+    """A frame of ``win`` is complete: keep its image, advance the virtual clock."""
+    img = win.context.image()
+    if os.environ.get("TEXGL_GLUT_KEEP_ALPHA") != "1":
+        img[..., 3] = 255             # a window on screen is opaque
+    win.image = img
+    win.frames += 1
+    _G.frames += 1
+    _G.clock += _G.frame_ms
+    if _G.own_loop and _G.frames >= _G.frames_wanted:
+        # A program driving its own loop with glutMainLoopEvent: the run is over.
+        _G.leave = True
+
+
 def _run_reshape(win: Window) -> None:
     win.needs_reshape = False
     cb = win.callbacks.get("reshape")
     if cb is not None:
-        cb(win.width, win.height)
+        _call(cb, win.width, win.height)
     else:
         from ..gl.matrix import glViewport
         glViewport(0, 0, win.width, win.height)
 
 
+def _run_visibility(win: Window) -> None:
+    """freeglut's X11 MapNotify: window status (fully retained) or visibility (visible)."""
+    status = win.callbacks.get("window_status")
+    if status is not None:
+        _call(status, GLUT_FULLY_RETAINED)
+        return
+    vis = win.callbacks.get("visibility")
+    if vis is not None:
+        _call(vis, GLUT_VISIBLE)
+
+
 def _run_display(win: Window) -> None:
-    win.needs_display = False
+    win.needs_display = False         # cleared first: the callback may post another
     cb = win.callbacks.get("display")
     if cb is None:
         freeglut_error(f" ERROR:  No display callback registered for window {win.id}")
-    cb()
-    win.frames += 1
+    win.in_display, win.swapped = True, False
+    try:
+        _call(cb)
+    finally:
+        win.in_display = False
+    if not win.swapped:
+        _end_frame(win)
 
 
 def _select(win: Window) -> None:
@@ -696,70 +848,119 @@ def _select(win: Window) -> None:
     win.context.make_current()
 
 
-def glutMainLoopEvent():
-    """One pass of the loop: due timers, pending reshapes and redisplays.
+def _done() -> bool:
+    return _G.leave or not _G.windows or _G.frames >= _G.frames_wanted
 
-    Returns True when a display callback ran.  (freeglut's glutMainLoopEvent
-    has no return value; the flag is for :func:`glutMainLoop`.)
+
+def _check_timers() -> None:
+    """freeglut's fghCheckTimers: fire the timers due when the check starts, in due order.
+
+    freeglut compares each due time with the time read once before the loop;
+    with a virtual clock that does not move during the pass, a timer armed by
+    a callback of this pass is left for the next pass (its sequence number is
+    past the last one at the start), so 0 ms re-arming timers cannot starve
+    the loop.
     """
-    _require_init("glutMainLoopEvent")
-    while _G.timers and _G.timers[0][0] <= _G.clock:
+    now, last = _G.clock, _G.timer_seq
+    while _G.timers and _G.timers[0][0] <= now and _G.timers[0][1] <= last:
         _, _, func, value = heapq.heappop(_G.timers)
-        func(value)
-    displayed = False
+        _call(func, value)
+        if _done():
+            return
+
+
+def _pass() -> None:
+    """One iteration of freeglut's glutMainLoopEvent (fg_main.c): timers, then window work."""
+    if _G.timers:
+        _check_timers()
     for win in list(_G.windows.values()):
+        if _done():
+            return
         if win.id not in _G.windows:
             continue
         if win.needs_reshape:
             _select(win)
             _run_reshape(win)
-        if win.needs_display and win.visible:
+        if not win.started:
+            win.started = True
+            _select(win)
+            _run_visibility(win)
+        if win.needs_display and win.visible and win.id in _G.windows:
             _select(win)
             _run_display(win)
-            displayed = True
-    return displayed
+
+
+def _configure_run() -> None:
+    _G.frames_wanted = max(0, _env_int("TEXGL_GLUT_FRAMES", 1))
+    _G.frame_ms = max(0, _env_int("TEXGL_GLUT_FRAME_MS", 16))
+
+
+def glutMainLoopEvent():
+    """One pass of the loop: due timers, pending reshapes and redisplays (freeglut).
+
+    Outside glutMainLoop (a program running its own loop), the run ends once
+    ``TEXGL_GLUT_FRAMES`` frames are done: the images are saved and the
+    process exits with status 0, since a headless loop never gets the
+    window-close event such a program waits for.
+    """
+    _require_init("glutMainLoopEvent")
+    if not _G.running and not _G.own_loop:
+        _configure_run()
+        _G.own_loop, _G.frames = True, 0
+    _pass()
+    if _G.own_loop and _G.leave:
+        _save_outputs()
+        raise SystemExit(0)
 
 
 def _save_outputs() -> None:
     path = os.environ.get("TEXGL_GLUT_OUTPUT")
     if not path or not _G.windows:
         return
+    from PIL import Image
     root, ext = os.path.splitext(path)
     for k, win in enumerate(_G.windows.values()):
-        win.context.save(path if k == 0 else f"{root}-{win.id}{ext or '.png'}")
+        img = win.image
+        if img is None:               # never drew a frame: what the buffer holds
+            img = win.context.image()
+            if os.environ.get("TEXGL_GLUT_KEEP_ALPHA") != "1":
+                img[..., 3] = 255
+        Image.fromarray(img, "RGBA").save(path if k == 0 else f"{root}-{win.id}{ext or '.png'}")
 
 
 def glutMainLoop():
     """Run the bounded headless main loop (module docstring); then close or exit."""
     _require_init("glutMainLoop")
-    frames = max(0, _env_int("TEXGL_GLUT_FRAMES", 1))
-    frame_ms = max(0, _env_int("TEXGL_GLUT_FRAME_MS", 16))
-    _G.running, _G.leave = True, False
-    shown, idle_streak = 0, 0
+    if not _G.windows:
+        freeglut_error(" ERROR:  glutMainLoop called with no windows created.")
+    _configure_run()
+    _G.running, _G.leave, _G.own_loop, _G.frames = True, False, False, 0
+    idle_streak = 0
     try:
         for _ in range(_MAX_ITERATIONS):
-            if _G.leave or not _G.windows or shown >= frames:
+            if _done():
                 break
-            if glutMainLoopEvent():
-                shown += 1
-                idle_streak = 0
-                _G.clock += frame_ms
-                continue
-            if _G.leave or shown >= frames:
+            before = _G.frames
+            _pass()
+            if _done():
                 break
             if _G.idle is not None:
-                idle_streak += 1
+                if _G.current not in _G.windows:
+                    _select(next(iter(_G.windows.values())))
+                _call(_G.idle)
+                idle_streak = 0 if _G.frames > before else idle_streak + 1
                 if idle_streak > _MAX_IDLE_WITHOUT_DISPLAY:
                     break
-                if _G.current not in _G.windows and _G.windows:
-                    _select(next(iter(_G.windows.values())))
-                _G.idle()
+                continue
+            if _G.frames > before:
+                continue
+            if any((w.needs_display and w.visible) or w.needs_reshape
+                   for w in _G.windows.values()):
                 continue
             if _G.timers:
                 _G.clock = max(_G.clock, _G.timers[0][0])
                 continue
-            if not any(w.needs_display or w.needs_reshape for w in _G.windows.values()):
-                break
+            break
     finally:
         _save_outputs()
         _G.running = False
@@ -775,6 +976,7 @@ def glutMainLoop():
 
 def glutLeaveMainLoop():
     """Stop glutMainLoop after the current callback (freeglut)."""
+    _require_init("glutLeaveMainLoop")
     _G.leave = True
 
 
