@@ -1,15 +1,23 @@
-"""PyOpenGL-compatible ``GLU`` module: ``from texgl.GLU import *``."""
+"""PyOpenGL-compatible ``GLU`` module: ``from texgl.GLU import *``.
 
-from .errors import GLUError  # noqa: F401
-from .glu import *  # noqa: F401,F403
+Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`); the GLU
+entry points texgl does not implement (the tessellator, NURBS) raise
+NotImplementedError naming themselves.
+"""
+
+from .errors import GLUError, GLError  # noqa: F401
+from . import _surface
+from . import glu as _glu
 from .glu import errors as _errors
 
-GLU_INVALID_ENUM = _errors.GLU_INVALID_ENUM
-GLU_INVALID_VALUE = _errors.GLU_INVALID_VALUE
-GLU_OUT_OF_MEMORY = _errors.GLU_OUT_OF_MEMORY
-GLU_INCOMPATIBLE_GL_VERSION = _errors.GLU_INCOMPATIBLE_GL_VERSION
-GLU_INVALID_OPERATION = _errors.GLU_INVALID_OPERATION
-GLU_VERSION = _errors.GLU_VERSION
-GLU_EXTENSIONS = _errors.GLU_EXTENSIONS
+_IMPLEMENTED = {n: getattr(_glu, n) for n in _glu.__all__ if n.startswith("glu")}
+_OWN_CONSTANTS = {n: getattr(_errors, n) for n in (
+    "GLU_INVALID_ENUM", "GLU_INVALID_VALUE", "GLU_OUT_OF_MEMORY", "GLU_INCOMPATIBLE_GL_VERSION",
+    "GLU_INVALID_OPERATION", "GLU_VERSION", "GLU_EXTENSIONS")}
+_OWN_CONSTANTS.update({n: v for n, v in vars(_glu).items() if n.startswith("GLU_")})
+globals().update(_surface.build("GLU", _IMPLEMENTED, _OWN_CONSTANTS))
+globals().update({n: getattr(_glu, n) for n in _glu.__all__ if n.startswith("GLU") and n[3] != "_"})
+GLvoid = None
+GLUerror = GLUError
 
-__all__ = sorted(n for n in globals() if n.startswith(("glu", "GLU_")))
+__all__ = sorted(n for n in globals() if n.startswith(("glu", "GLU_", "GL")))

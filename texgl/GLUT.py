@@ -12,13 +12,16 @@ freeglut's seven bitmap fonts (glutBitmapCharacter, glutBitmapString,
 glutBitmapWidth, glutBitmapLength, glutBitmapHeight; :mod:`texgl.glut.fonts`).
 
 Not provided: stroke fonts, subwindows,
-overlays, game mode, joysticks.
+overlays, game mode, joysticks: those names exist (as in PyOpenGL) and raise
+NotImplementedError when called (docs/pyopengl_surface.md).
 """
 
 from .glut import CONSTANTS as _CONSTANTS, entry_points as _entry_points
 from .glut import set_classic_teapot  # noqa: F401
 
-globals().update(_CONSTANTS)
-globals().update(_entry_points())
+from . import _surface
+from ._surface import as_8_bit  # noqa: F401  (PyOpenGL's star-imports export it)
 
-__all__ = sorted(n for n in globals() if n.startswith(("glut", "GLUT_")))
+globals().update(_surface.build("GLUT", _entry_points(), _CONSTANTS))
+
+__all__ = ["as_8_bit"] + sorted(n for n in globals() if n.startswith(("glut", "GLUT_", "GL")))

@@ -56,21 +56,60 @@ class _OpenGLShim(types.ModuleType):
 
 
 def _extension_module(fullname: str) -> types.ModuleType:
-    """``OpenGL.GL.<VENDOR>.<name>``: texgl.GL's names plus PyOpenGL's ``glInit<Name><VENDOR>()``."""
+    """``OpenGL.GL.<VENDOR>.<name>``: PyOpenGL's names of that extension module (all in
+    texgl.GL, :mod:`texgl._surface`) plus its ``glInit<Name><VENDOR>()``.
+
+    Only the extensions of texgl's GL 1.x surface are served; any other one
+    (shaders, GL 2.0 and later) is a ModuleNotFoundError naming it.
+    """
     import texgl.GL as gl_mod
+    from . import _surface
     mod = types.ModuleType(fullname, f"texgl stand-in for PyOpenGL's {fullname}")
-    mod.__dict__.update({k: v for k, v in vars(gl_mod).items() if not k.startswith("__")})
     parts = fullname.split(".")
     if len(parts) == 4:
         vendor, ext = parts[2], parts[3]
+        names = _surface.extension_names(f"{vendor}.{ext}")
+        if not names:
+            raise ModuleNotFoundError(
+                f"texgl run: {fullname} is not provided: texgl implements OpenGL 1.x and the "
+                "extensions folded into it (docs/pyopengl_surface.md)", name=fullname)
+        mod.__dict__.update({n: getattr(gl_mod, n) for n in names})
+        mod.__dict__.update(_surface.ctypes_types(_surface.D.GL_TYPES))
         name = "GL_" + vendor + "_" + ext
-        camel = "".join(w.capitalize() for w in ext.split("_"))
+        camel = "".join(w[:1].upper() + w[1:] for w in ext.split("_"))
         from .gl.query import EXTENSIONS
         supported = name in EXTENSIONS.split()
         setattr(mod, f"glInit{camel}{vendor}", lambda supported=supported: supported)
     else:
         mod.__path__ = []
     return mod
+
+
+def _bytes_module() -> types.ModuleType:
+    """``OpenGL._bytes``: PyOpenGL's text/bytes helpers legacy programs import."""
+    mod = types.ModuleType("OpenGL._bytes", "texgl stand-in for PyOpenGL's OpenGL._bytes")
+
+    from ._surface import as_8_bit
+
+    def as_str(x, encoding="utf-8"):
+        return x.decode(encoding) if isinstance(x, bytes) else str(x)
+    mod.__dict__.update(as_8_bit=as_8_bit, as_str=as_str, bytes=bytes, unicode=str,
+                        long=int, integer_types=(int,), maxsize=sys.maxsize)
+    return mod
+
+
+def _constants_module() -> types.ModuleType:
+    """``OpenGL.constants``: the ctypes type names and GL constants (PyOpenGL's)."""
+    import texgl.GL as gl_mod
+    from . import _surface
+    mod = types.ModuleType("OpenGL.constants", "texgl stand-in for PyOpenGL's OpenGL.constants")
+    mod.__dict__.update({n: v for n, v in vars(gl_mod).items() if n.startswith("GL_")})
+    mod.__dict__.update(_surface.ctypes_types(_surface.D.GL_TYPES))
+    mod.GLvoid = None
+    return mod
+
+
+_SHIMS = {"OpenGL._bytes": _bytes_module, "OpenGL.constants": _constants_module}
 
 
 class _AliasLoader(importlib.abc.Loader):
@@ -106,12 +145,15 @@ class _OpenGLRedirect(importlib.abc.MetaPathFinder):
         if len(parts) in (3, 4) and parts[1] == "GL" and parts[2] in EXTENSION_VENDORS:
             return importlib.machinery.ModuleSpec(fullname, _AliasLoader(_extension_module(fullname)),
                                                   is_package=len(parts) == 3)
+        if fullname in _SHIMS:
+            return importlib.machinery.ModuleSpec(fullname, _AliasLoader(_SHIMS[fullname]()))
         if fullname.startswith("OpenGL."):
             target_name = REDIRECTS.get(fullname)
             if target_name is None:
                 raise ModuleNotFoundError(
                     f"texgl run: {fullname} is not provided by texgl "
-                    f"(redirected modules: {', '.join(sorted(REDIRECTS))})", name=fullname)
+                    f"(redirected modules: {', '.join(sorted(set(REDIRECTS) | set(_SHIMS)))}, "
+                    "OpenGL.GL.<VENDOR>.<extension> for GL 1.x extensions)", name=fullname)
             target_mod = importlib.import_module(target_name)
             if fullname in ("OpenGL.GL", "OpenGL.GLUT"):
                 # PyOpenGL's GL and GLUT are packages (OpenGL.GL.ARB..., OpenGL.GLUT.freeglut):

@@ -36,6 +36,10 @@ class GLUError(Error):
     """A GLU error (``OpenGL.GLU.GLUError``)."""
 
 
+class GLUTError(Error):
+    """A GLUT error (``OpenGL.error.GLUTError``)."""
+
+
 class NullFunctionError(Error):
     """A GL entry point that is not available (``OpenGL.error.NullFunctionError``)."""
 

@@ -20,7 +20,7 @@ import ctypes
 
 import numpy as np
 
-__all__ = ["pixel_bytes", "as_floats", "as_ints", "as_int", "as_float", "as_names"]
+__all__ = ["pixel_bytes", "as_floats", "as_ints", "as_int", "as_float", "as_names", "pad_params"]
 
 
 def pixel_bytes(data, dtype) -> np.ndarray | None:
@@ -119,3 +119,20 @@ def as_float(v) -> float:
 def as_names(v) -> list:
     """A texture-name argument (int, sequence or array) as a list of ints."""
     return [int(x) for x in _flat(v)]
+
+
+def pad_params(values, n: int) -> list:
+    """A ``params`` vector of glLightfv, glMaterialfv, glFogfv, glTexEnvfv or
+    glTexParameterfv, completed to ``n`` values with zeros.
+
+    PyOpenGL hands GL a pointer to exactly the values given (a 3-value
+    GL_POSITION or colour is accepted); GL then reads ``n`` values, the
+    missing ones from past the end of the array.  In PyOpenGL on Mesa that
+    memory reads as 0 (e.g. glLightfv(GL_LIGHT0, GL_POSITION, (1, 2, 3))
+    then glGetLightfv gives (1, 2, 3, 0)); texgl uses 0, deterministically.
+    An empty vector is still an error for the caller to report.
+    """
+    values = list(values)
+    if 0 < len(values) < n:
+        values = values + [0] * (n - len(values))
+    return values

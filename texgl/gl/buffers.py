@@ -101,9 +101,20 @@ def _bound(op, target, args):
     return obj
 
 
-def glBufferData(target, size, data, usage):
+def glBufferData(target, size, data=None, usage=None):
     """Create the data store of the bound buffer (spec 2.9): ``size`` bytes from ``data``
-    (bytes, array, list, or None for uninitialised contents)."""
+    (bytes, array, list, or None for uninitialised contents).
+
+    PyOpenGL's 3-argument form ``glBufferData(target, data, usage)`` takes
+    the size from the data (its byte count; lists as GLfloat).
+    """
+    if usage is None:
+        size, data, usage = None, size, data
+        if usage is None:
+            raise TypeError("glBufferData expects (target, size, data, usage) or "
+                            "(target, data, usage)")
+        raw = pixel_bytes(data, _element_dtype(data)) if data is not None else None
+        size = 0 if raw is None else raw.size
     args = (target, size, data, usage)
     if not C.outside_begin_end("glBufferData", args):
         return
@@ -134,7 +145,14 @@ def _element_dtype(data):
     return np.float32
 
 
-def glBufferSubData(target, offset, size, data):
+def glBufferSubData(target, offset, size=None, data=None):
+    """Replace bytes of the bound buffer's store (spec 2.9); PyOpenGL's
+    ``glBufferSubData(target, offset, data)`` takes the size from the data."""
+    if data is None and size is not None and not isinstance(size, (int, np.integer)):
+        data, size = size, None
+    if size is None:
+        raw = pixel_bytes(data, _element_dtype(data)) if data is not None else None
+        size = 0 if raw is None else raw.size
     args = (target, offset, size, data)
     if not C.outside_begin_end("glBufferSubData", args):
         return

@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from . import _context as C
+from ._arrays import pad_params
 from . import _decode as D
 from . import constants as K
 from ._get_registry import getters
@@ -233,6 +234,7 @@ def _fog(op, pname, values):
     elif p == K.GL_FOG_INDEX:
         fog.index = float(v)
     elif p == K.GL_FOG_COLOR:
+        values = pad_params(values, 4)
         if len(values) < 4:
             return C.invalid_value(op, pname, values)
         fog.color = tuple(D.clamp01(c) for c in values[:4])

@@ -30,6 +30,7 @@ import numpy as np
 from ..pipeline.modes import Face
 from ..state import limits
 from . import _context as C
+from ._arrays import pad_params
 from . import _decode as D
 from . import constants as K
 from ._get_registry import getters
@@ -75,9 +76,9 @@ def _values(op, params, n):
         vals = np.asarray(params, dtype=np.float64).reshape(-1)
     except Exception:
         raise TypeError(f"{op} expects a sequence of {n} numbers") from None
-    if vals.size < n:
-        raise ValueError(f"{op} expects {n} values, got {vals.size}")
-    return vals[:n].tolist()
+    if vals.size == 0:
+        raise ValueError(f"{op} expects {n} values, got none")
+    return pad_params(vals[:n].tolist(), n)
 
 
 def _int_color(c) -> float:

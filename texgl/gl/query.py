@@ -25,6 +25,8 @@ EXTENSIONS = " ".join(sorted({
     "GL_EXT_texture_filter_anisotropic", "GL_SGIS_generate_mipmap", "GL_EXT_texture3D",
     "GL_ARB_texture_cube_map", "GL_EXT_texture_cube_map", "GL_ARB_texture_env_crossbar",
     "GL_EXT_separate_specular_color", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
+    # Buffer objects (spec 2.9) without mapping: glMapBuffer raises NotImplementedError.
+    "GL_ARB_vertex_buffer_object",
 }))
 _STRINGS = {int(K.GL_VENDOR): VENDOR, int(K.GL_RENDERER): RENDERER,
             int(K.GL_VERSION): VERSION, int(K.GL_EXTENSIONS): EXTENSIONS}

@@ -19,6 +19,7 @@ import numpy as np
 from ..pipeline.modes import CombineFunc, CombineOperand, CombineSource, EnvMode
 from ..state import limits
 from . import _context as C
+from ._arrays import pad_params
 from . import constants as K
 from ._arrays import _flat
 
@@ -118,6 +119,7 @@ def _tex_env(op, target, pname, values, from_ints):
     if t != _ENV:
         return C.invalid_enum(op, *args, hint="bad target")
     if p == _COLOR_P:
+        values = pad_params(values, 4)
         if len(values) < 4:
             return C.invalid_value(op, *args, hint="GL_TEXTURE_ENV_COLOR needs 4 values")
         if from_ints:

@@ -38,6 +38,7 @@ from ..pipeline.texture_format import (
 from ..state import limits
 from ..state.texture import TextureImage, TextureObject
 from . import _context as C
+from ._arrays import pad_params
 from . import constants as K
 from ._arrays import as_floats, as_names, pixel_bytes
 from ._get_registry import getters
@@ -833,6 +834,7 @@ def _tex_parameter(op, target, pname, values, from_ints: bool):
     obj = C.current().state.texture.bound(t)
     p = int(pname)
     if p == _BORDER:
+        values = pad_params(values, 4)
         if len(values) < 4:
             return C.invalid_value(op, *args, hint="border colour needs 4 values")
         vals = [(_int_to_float(v) if from_ints else float(v)) for v in values[:4]]
