@@ -18,5 +18,7 @@ globals().update(_surface.build("GL", _entry_points(), _CONSTANTS))
 GLvoid = None
 GLerror, GLUerror, GLUTerror = GLError, GLUError, GLUTError
 
-__all__ = ["as_8_bit"] + sorted(n for n in globals() if n.startswith(("gl", "GL")) and not n.startswith("GL_")
+import ctypes  # noqa: E402,F401  (PyOpenGL's GL star-import hands it out too)
+
+__all__ = ["as_8_bit", "ctypes"] + sorted(n for n in globals() if n.startswith(("gl", "GL")) and not n.startswith("GL_")
                  or n.startswith("GL_")) + ["Error", "NullFunctionError"]

@@ -24,4 +24,8 @@ from ._surface import as_8_bit  # noqa: F401  (PyOpenGL's star-imports export it
 
 globals().update(_surface.build("GLUT", _entry_points(), _CONSTANTS))
 
-__all__ = ["as_8_bit"] + sorted(n for n in globals() if n.startswith(("glut", "GLUT_", "GL")))
+# PyOpenGL's GLUT module has no __all__, so its star-import also hands out the
+# standard modules it imports; legacy programs rely on them (sys.argv, os.path).
+import ctypes, logging, os, sys, traceback  # noqa: E401,E402,F401
+
+__all__ = ["as_8_bit", "ctypes", "logging", "os", "sys", "traceback"] + sorted(n for n in globals() if n.startswith(("glut", "GLUT_", "GL")))

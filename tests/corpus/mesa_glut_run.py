@@ -24,6 +24,8 @@ here from freeglut's fg_main.c:
 - a frame ends at glutSwapBuffers, or at the end of a display callback that
   did not swap (single buffering); each frame advances the clock by
   FRAME_MS; with nothing but timers left the clock jumps to the next one;
+- time.time() follows the virtual clock and Python's and NumPy's random
+  generators are seeded, as on the texgl side (tests/corpus/texgl_glut_run.py);
 - an exception in a callback is printed and the loop goes on (PyOpenGL on
   Linux calls callbacks through ctypes, which does that);
 - after ``--frames`` frames (or when nothing can happen any more, or after
@@ -42,8 +44,10 @@ import json
 import os
 import runpy
 import sys
+import time
 import traceback
 
+_REAL_SLEEP = time.sleep           # the program's time.sleep is made a no-op
 FRAME_MS = 16
 MAX_IDLE_WITHOUT_FRAME = 100
 MAX_PASSES = 20_000
@@ -69,6 +73,10 @@ def main(argv=None) -> int:
     harness = _Harness(a.frames, a.out, result)
     harness.install()
     prog = os.path.abspath(a.program)
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from texgl_glut_run import seed_random, virtual_wall_clock
+    seed_random()                     # the same random numbers as on the texgl side
+    virtual_wall_clock(lambda: harness.clock)
     sys.argv = [a.program] + list(a.args)
     sys.path.insert(0, os.path.dirname(prog))
     try:
@@ -217,14 +225,13 @@ class _Harness:
 
     def _wait_mapped(self, wid):
         """Let freeglut map the new window: the front buffer of an unmapped one is unreadable."""
-        import time
         mapped = []
         self.real["glutWindowStatusFunc"](lambda state: mapped.append(state))
         for _ in range(400):
             self.real["glutMainLoopEvent"]()
             if mapped:
                 break
-            time.sleep(0.005)
+            _REAL_SLEEP(0.005)
         self.real["glutWindowStatusFunc"](self._noop)
 
     # -- the loop ------------------------------------------------------------------------
