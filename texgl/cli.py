@@ -35,7 +35,8 @@ REDIRECTS = {
     "OpenGL.error": "texgl.errors",
 }
 #: Extension vendors whose modules (OpenGL.GL.ARB.multitexture, ...) texgl.GL serves.
-EXTENSION_VENDORS = ("ARB", "EXT", "SGIS", "NV", "ATI", "IBM", "APPLE", "MESA")
+EXTENSION_VENDORS = ("ARB", "EXT", "SGI", "SGIS", "SGIX", "NV", "ATI", "IBM", "APPLE", "MESA",
+                     "HP", "INGR", "SUN", "KHR", "OES")
 
 # Module-level switches legacy programs set on the OpenGL package; accepted and ignored.
 _OPENGL_FLAGS = dict(ERROR_CHECKING=True, ERROR_LOGGING=False, ERROR_ON_COPY=False,

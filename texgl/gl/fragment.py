@@ -217,6 +217,8 @@ def _fog(op, pname, values):
         return
     fog = C.current().state.fog
     p = int(pname)
+    if not len(values):
+        return C.invalid_value(op, pname, values)
     v = values[0]
     if p == K.GL_FOG_MODE:
         m = D.FOG_MODE.get(int(v)) if float(v).is_integer() else None
