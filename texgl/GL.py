@@ -20,5 +20,5 @@ GLerror, GLUerror, GLUTerror = GLError, GLUError, GLUTError
 
 import ctypes  # noqa: E402,F401  (PyOpenGL's GL star-import hands it out too)
 
-__all__ = ["as_8_bit", "ctypes"] + sorted(n for n in globals() if n.startswith(("gl", "GL")) and not n.startswith("GL_")
-                 or n.startswith("GL_")) + ["Error", "NullFunctionError"]
+__all__ = ["as_8_bit", "ctypes", "Error", "NullFunctionError"] + sorted(
+    n for n in globals() if n.startswith(("gl", "GL")))

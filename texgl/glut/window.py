@@ -434,6 +434,29 @@ def glutGetWindow():
     return _G.current if _G.current in _G.windows else 0
 
 
+def glutSetWindowData(data):
+    """freeglut: user data of the current window (any Python object here)."""
+    _window("glutSetWindowData").data = data
+
+
+def glutGetWindowData():
+    return getattr(_window("glutGetWindowData"), "data", None)
+
+
+def glutReportErrors():
+    """freeglut: print each pending GL error ("GL error: <gluErrorString>") to stderr."""
+    from ..gl.query import glGetError
+    from ..glu.errors import gluErrorString
+    _window("glutReportErrors")
+    while True:
+        err = glGetError()
+        if not err:
+            return
+        msg = gluErrorString(err)
+        msg = msg.decode() if isinstance(msg, bytes) else str(msg)
+        print(f"freeglut ({_program()}):  GL error: {msg}", file=sys.stderr)
+
+
 def glutSetWindowTitle(title):
     _window("glutSetWindowTitle").title = _str(title)
 
@@ -639,6 +662,25 @@ def glutAttachMenu(button):
 
 def glutDetachMenu(button):
     _window("glutDetachMenu")
+
+
+def glutSetMenuData(data):
+    """freeglut: user data of the current menu (any Python object here)."""
+    m = _menu()
+    if m is not None:
+        m.data = data
+
+
+def glutGetMenuData():
+    m = _menu()
+    return getattr(m, "data", None) if m is not None else None
+
+
+def glutMenuDestroyFunc(function):
+    """freeglut: called when the current menu is destroyed (menus are inert: kept only)."""
+    m = _menu()
+    if m is not None:
+        m.destroy = function
 
 
 def glutMenuStatusFunc(function):
