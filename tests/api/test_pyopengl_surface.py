@@ -254,3 +254,33 @@ def test_short_params_arrays_read_zeros_past_their_end_but_empty_ones_are_errors
         GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [])
     with pytest.raises(texgl.GLError):
         GL.glFogfv(GL.GL_FOG_COLOR, [])
+
+
+def test_multi_draw_and_ext_vertex_array_forms_draw_like_the_core_calls():
+    quad = np.array([[-1, -1], [1, -1], [-1, 1], [1, -1], [1, 1], [-1, 1]], np.float32)
+    a = texgl.Context(8, 8)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, quad)
+    GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+    GL.glDrawArrays(GL.GL_TRIANGLES, 3, 3)
+    expect = a.image()
+    b = texgl.Context(8, 8)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glVertexPointerEXT(2, GL.GL_FLOAT, 0, 6, quad)
+    GL.glMultiDrawArrays(GL.GL_TRIANGLES, [0, 3], [3, 3], 2)
+    assert np.array_equal(b.image(), expect) and expect[..., 0].min() == 255
+    c = texgl.Context(8, 8)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, quad)
+    lst = GL.glGenLists(1)
+    GL.glNewList(lst, GL.GL_COMPILE)
+    GL.glMultiDrawElements(GL.GL_TRIANGLES, [3, 3], GL.GL_UNSIGNED_INT,
+                           [np.array([0, 1, 2], np.uint32), np.array([3, 4, 5], np.uint32)], 2)
+    GL.glEndList()
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, quad * 0)      # the list keeps the arrays it saw
+    GL.glCallList(lst)
+    assert np.array_equal(c.image(), expect)
+    with pytest.raises(texgl.GLError):
+        GL.glMultiDrawArrays(GL.GL_TRIANGLES, [0], [-1], 1)
+    with pytest.raises(ValueError, match="drawcount is 2"):
+        GL.glMultiDrawArrays(GL.GL_TRIANGLES, [0], [3], 2)

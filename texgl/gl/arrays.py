@@ -406,3 +406,80 @@ def _typed_elements(gltype, dtype):
 glDrawElementsub = _typed_elements(K.GL_UNSIGNED_BYTE, np.uint8)
 glDrawElementsus = _typed_elements(K.GL_UNSIGNED_SHORT, np.uint16)
 glDrawElementsui = _typed_elements(K.GL_UNSIGNED_INT, np.uint32)
+
+
+# --- GL 1.4 multi-draw (spec 2.8) -------------------------------------------------------
+
+def _counts(op, args, values, drawcount):
+    n = int(drawcount)
+    if n < 0:
+        C.invalid_value(op, *args)
+        return None
+    vals = np.asarray(values if not isinstance(values, (int, np.integer)) else [values])
+    vals = vals.reshape(-1)
+    if vals.size < n:
+        raise ValueError(f"{op}: drawcount is {n} but only {vals.size} values were given")
+    return [int(v) for v in vals[:n]]
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    """``drawcount`` glDrawArrays(mode, first[i], count[i]) calls (spec 2.8, GL 1.4)."""
+    args = (mode, first, count, drawcount)
+    if not C.outside_begin_end("glMultiDrawArrays", args):
+        return
+    firsts = _counts("glMultiDrawArrays", args, first, drawcount)
+    counts = _counts("glMultiDrawArrays", args, count, drawcount)
+    if firsts is None or counts is None:
+        return
+    if any(c < 0 for c in counts):
+        return C.invalid_value("glMultiDrawArrays", *args)
+    for f, c in zip(firsts, counts):
+        glDrawArrays(mode, f, c)
+
+
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    """``drawcount`` glDrawElements(mode, count[i], type, indices[i]) calls (spec 2.8, GL 1.4).
+
+    ``indices`` is a sequence of index arrays (or, with an element array
+    buffer bound, of byte offsets into it).
+    """
+    args = (mode, count, type, indices, drawcount)
+    if not C.outside_begin_end("glMultiDrawElements", args):
+        return
+    counts = _counts("glMultiDrawElements", args, count, drawcount)
+    if counts is None:
+        return
+    if any(c < 0 for c in counts):
+        return C.invalid_value("glMultiDrawElements", *args)
+    lists = list(indices)
+    if len(lists) < len(counts):
+        raise ValueError(f"glMultiDrawElements: drawcount is {len(counts)} but only "
+                         f"{len(lists)} index arrays were given")
+    for c, idx in zip(counts, lists):
+        glDrawElements(mode, c, type, idx)
+
+
+glMultiDrawArraysEXT, glMultiDrawElementsEXT = glMultiDrawArrays, glMultiDrawElements
+
+
+# --- EXT_vertex_array: the GL 1.0 extension's pointer calls carry a count ----------------
+
+def glVertexPointerEXT(size, type, stride, count, pointer):
+    """EXT_vertex_array: glVertexPointer with the array's vertex count (unused, as in GL 1.1)."""
+    glVertexPointer(size, type, stride, pointer)
+
+
+def glColorPointerEXT(size, type, stride, count, pointer):
+    glColorPointer(size, type, stride, pointer)
+
+
+def glTexCoordPointerEXT(size, type, stride, count, pointer):
+    glTexCoordPointer(size, type, stride, pointer)
+
+
+def glNormalPointerEXT(type, stride, count, pointer):
+    glNormalPointer(type, stride, pointer)
+
+
+def glEdgeFlagPointerEXT(stride, count, pointer):
+    glEdgeFlagPointer(stride, pointer)

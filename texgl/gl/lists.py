@@ -58,6 +58,9 @@ _IMMEDIATE_PREFIXES = (
     "glDisableClientState", "glClientActiveTexture", "glPushClientAttrib",
     "glPopClientAttrib", "glBindBuffer", "glBufferData", "glBufferSubData", "glMapBuffer",
     "glUnmapBuffer", "glEnableVertexAttribArray", "glDisableVertexAttribArray",
+    # Not recorded itself: its glDrawArrays / glDrawElements calls are, each
+    # dereferencing the arrays at compile time (spec 5.4).
+    "glMultiDraw",
 )
 _EXT_SUFFIX = re.compile(r"(ARB|EXT|NV|ATI|SGIS|MESA)$")
 
