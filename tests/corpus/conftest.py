@@ -7,7 +7,8 @@ files write them there, and each program runs with its own directory as the
 working directory (they load their textures by relative path).
 
 - Mesa (the reference): ``tests/corpus/mesa_glut_run.py`` per program and
-  driver (softpipe, llvmpipe), real freeglut on a private Xvfb.  Set
+  driver (softpipe, llvmpipe), real freeglut on private Xvfb servers (one per
+  worker, so no other window covers the one being read).  Set
   ``TEXGL_MESA_CACHE=DIR`` to keep these renders between sessions (keyed by
   a hash of the program, the harness and the run settings).
 - texgl: ``tests/corpus/texgl_glut_run.py`` (``texgl run``) per program.
@@ -173,9 +174,18 @@ class Corpus:
         if importlib.util.find_spec("OpenGL") is None:
             self.mesa_problem = "PyOpenGL is not installed"
             return
+        # One X server per worker: windows of two programs would overlap at (0, 0),
+        # and the front buffer of an obscured single-buffered window reads black.
+        import queue
+        servers, displays = [], queue.Queue()
         try:
-            xvfb, display = start_xvfb()
+            for _ in range(min(JOBS, len(jobs))):
+                proc, display = start_xvfb()
+                servers.append(proc)
+                displays.put(display)
         except RuntimeError as e:
+            for proc in servers:
+                stop_xvfb(proc)
             self.mesa_problem = str(e)
             return
         try:
@@ -184,12 +194,18 @@ class Corpus:
                 if out.exists():
                     shutil.rmtree(out)
                 out.mkdir(parents=True)
-                return (prog, d), run_mesa(prog, d, spec.frames, spec.args, self.work, out, display)
+                display = displays.get()
+                try:
+                    return (prog, d), run_mesa(prog, d, spec.frames, spec.args, self.work, out,
+                                               display)
+                finally:
+                    displays.put(display)
             with ThreadPoolExecutor(JOBS) as ex:
                 for key, run in ex.map(one, jobs):
                     self.mesa[key] = run
         finally:
-            stop_xvfb(xvfb)
+            for proc in servers:
+                stop_xvfb(proc)
 
     def _texgl_all(self):
         def one(item):

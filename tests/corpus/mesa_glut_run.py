@@ -227,7 +227,7 @@ class _Harness:
         """Let freeglut map the new window: the front buffer of an unmapped one is unreadable."""
         mapped = []
         self.real["glutWindowStatusFunc"](lambda state: mapped.append(state))
-        for _ in range(400):
+        for _ in range(2000):
             self.real["glutMainLoopEvent"]()
             if mapped:
                 break
