@@ -38,8 +38,7 @@ __all__ = ["as_8_bit", "build", "status", "missing", "accepts_ctypes", "output_f
 
 _VENDOR = re.compile(r"(ARB|EXT|SGIS|SGIX|SGI|NV|ATI|IBM|MESA|APPLE|HP|INGR|SUN|KHR|OES)$")
 #: Names PyOpenGL gives the output parameter of a glGet*/glGen* function.
-_OUTPUT_NAMES = {"data", "params", "textures", "buffers", "equation", "v", "values", "ids",
-                 "residences", "mask", "img", "values_"}
+_OUTPUT_NAMES = {"data", "params", "textures", "buffers", "equation", "v", "values", "ids"}
 _REPORT = "docs/pyopengl_surface.md"
 
 
