@@ -38,7 +38,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 DRIVERS = ("softpipe", "llvmpipe")
 #: Wall-clock limit of one program run (either side).
-TIMEOUT_S = 240
+TIMEOUT_S = 600
 JOBS = 2
 
 

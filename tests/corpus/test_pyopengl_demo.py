@@ -76,7 +76,9 @@ PROGRAMS = {
                                 marker="This is a windows only demo"),
     "NeHe/lesson16.py": M,
     "NeHe/lesson18.py": M,
-    "NeHe/lesson19.py": Program(frames=10),        # particles need a few frames to spread
+    # Draws from its idle callback without ever swapping: only the first display
+    # ends a frame (more frames would only add 100 frameless idle draws).
+    "NeHe/lesson19.py": Program(frames=1),
     "NeHe/lesson2.py": M,
     "NeHe/lesson23.py": M,
     "NeHe/lesson26.py": M,
