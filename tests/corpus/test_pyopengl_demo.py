@@ -76,8 +76,7 @@ PROGRAMS = {
                                 marker="This is a windows only demo"),
     "NeHe/lesson16.py": M,
     "NeHe/lesson18.py": M,
-    # Draws from its idle callback without ever swapping: only the first display
-    # ends a frame (more frames would only add 100 frameless idle draws).
+    # 1000 glBegin/glEnd strips per frame, the corpus's heaviest: one frame keeps CI short.
     "NeHe/lesson19.py": Program(frames=1),
     "NeHe/lesson2.py": M,
     "NeHe/lesson23.py": M,
