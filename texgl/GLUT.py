@@ -12,13 +12,20 @@ freeglut's seven bitmap fonts (glutBitmapCharacter, glutBitmapString,
 glutBitmapWidth, glutBitmapLength, glutBitmapHeight; :mod:`texgl.glut.fonts`).
 
 Not provided: stroke fonts, subwindows,
-overlays, game mode, joysticks.
+overlays, game mode, joysticks: those names exist (as in PyOpenGL) and raise
+NotImplementedError when called (docs/pyopengl_surface.md).
 """
 
 from .glut import CONSTANTS as _CONSTANTS, entry_points as _entry_points
 from .glut import set_classic_teapot  # noqa: F401
 
-globals().update(_CONSTANTS)
-globals().update(_entry_points())
+from . import _surface
+from ._surface import as_8_bit  # noqa: F401  (PyOpenGL's star-imports export it)
 
-__all__ = sorted(n for n in globals() if n.startswith(("glut", "GLUT_")))
+globals().update(_surface.build("GLUT", _entry_points(), _CONSTANTS))
+
+# PyOpenGL's GLUT module has no __all__, so its star-import also hands out the
+# standard modules it imports; legacy programs rely on them (sys.argv, os.path).
+import ctypes, logging, os, sys, traceback  # noqa: E401,E402,F401
+
+__all__ = ["as_8_bit", "ctypes", "logging", "os", "sys", "traceback"] + sorted(n for n in globals() if n.startswith(("glut", "GLUT_", "GL")))

@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from . import _context as C
+from ._arrays import pad_params
 from . import _decode as D
 from . import constants as K
 from ._get_registry import getters
@@ -216,6 +217,8 @@ def _fog(op, pname, values):
         return
     fog = C.current().state.fog
     p = int(pname)
+    if not len(values):
+        return C.invalid_value(op, pname, values)
     v = values[0]
     if p == K.GL_FOG_MODE:
         m = D.FOG_MODE.get(int(v)) if float(v).is_integer() else None
@@ -233,6 +236,7 @@ def _fog(op, pname, values):
     elif p == K.GL_FOG_INDEX:
         fog.index = float(v)
     elif p == K.GL_FOG_COLOR:
+        values = pad_params(values, 4)
         if len(values) < 4:
             return C.invalid_value(op, pname, values)
         fog.color = tuple(D.clamp01(c) for c in values[:4])
@@ -305,9 +309,16 @@ getters({
     K.GL_FOG_COLOR: lambda st: tuple(st.fog.color),
     K.GL_FOG_COORD_SRC: lambda st: _FOG_COORD_SRC_ENUM[st.fog.coord_src],
     K.GL_RED_BITS: lambda st: 8, K.GL_GREEN_BITS: lambda st: 8,
-    K.GL_BLUE_BITS: lambda st: 8, K.GL_ALPHA_BITS: lambda st: 8,
-    K.GL_DEPTH_BITS: lambda st: 24, K.GL_STENCIL_BITS: lambda st: 8,
-    K.GL_DOUBLEBUFFER: lambda st: False, K.GL_RGBA_MODE: lambda st: True,
+    K.GL_BLUE_BITS: lambda st: 8,
+    # The buffers the context was created with (texgl.Context's keywords).
+    K.GL_ALPHA_BITS: lambda st: C.current().alpha_bits,
+    K.GL_DEPTH_BITS: lambda st: C.current().depth_bits,
+    K.GL_STENCIL_BITS: lambda st: C.current().stencil_bits,
+    K.GL_ACCUM_RED_BITS: lambda st: C.current().accum_bits,
+    K.GL_ACCUM_GREEN_BITS: lambda st: C.current().accum_bits,
+    K.GL_ACCUM_BLUE_BITS: lambda st: C.current().accum_bits,
+    K.GL_ACCUM_ALPHA_BITS: lambda st: C.current().accum_bits,
+    K.GL_DOUBLEBUFFER: lambda st: C.current().doublebuffer, K.GL_RGBA_MODE: lambda st: True,
     K.GL_DRAW_BUFFER: lambda st: st.fragment.draw_buffer,
     K.GL_READ_BUFFER: lambda st: st.fragment.read_buffer,
 })

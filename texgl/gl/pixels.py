@@ -23,7 +23,6 @@ from dataclasses import replace
 import numpy as np
 
 from ..pipeline import pixel_transfer as PT
-from ..pipeline.framebuffer import DEPTH_MAX
 from ..pipeline.modes import PixelFormat, PixelType
 from . import _check as V
 from . import _context as C
@@ -252,7 +251,7 @@ def read_region(fb, x: int, y: int, width: int, height: int, kind: str) -> np.nd
             flush()
         src = fb.color[y0:y1, x0:x1].astype(np.float32) / np.float32(255.0)
     elif kind == "depth":
-        src = (fb.depth[y0:y1, x0:x1].astype(np.float64) / float(DEPTH_MAX)).astype(np.float32)[..., None]
+        src = (fb.depth[y0:y1, x0:x1].astype(np.float64) / float(fb.depth_max)).astype(np.float32)[..., None]
     else:
         src = fb.stencil[y0:y1, x0:x1].astype(np.float32)[..., None]
     out[y0 - y:y1 - y, x0 - x:x1 - x] = src

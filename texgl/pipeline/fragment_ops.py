@@ -44,7 +44,7 @@ from enum import IntEnum
 
 import numpy as np
 
-from texgl.pipeline.framebuffer import DEPTH_MAX, Framebuffer
+from texgl.pipeline.framebuffer import Framebuffer
 from texgl.pipeline.kernels import fragment as _k
 from texgl.pipeline.kernels import layout as L
 from texgl.pipeline.modes import BlendEquation, BlendFactor, CompareFunc
@@ -59,6 +59,7 @@ __all__ = [
     "record_clear",
     "flush_color_cache",
     "fragment_depth_to_uint24",
+    "fragment_depth",
     "pack_fragment_ops",
 ]
 
@@ -257,8 +258,17 @@ def fragment_depth_to_uint24(z) -> np.ndarray:
     ndarray of uint32
         ``trunc(float32(z) * 16777215.0f)``.
     """
+    return fragment_depth(z, 24)
+
+
+def fragment_depth(z, bits: int = 24) -> np.ndarray:
+    """The depth-buffer value of fragment depths ``z`` for a ``bits``-bit buffer
+    (sp_quad_depth_test.c convert_quad_depth): Z16 and Z24 multiply the float32
+    depth in float32, Z32_UNORM in double; the product is truncated."""
     zf = np.clip(np.asarray(z, np.float32), np.float32(0), np.float32(1))
-    return (zf * np.float32(DEPTH_MAX)).astype(np.uint32)
+    if bits == 32:
+        return (zf.astype(np.float64) * 4294967295.0).astype(np.uint32)
+    return (zf * np.float32((1 << bits) - 1)).astype(np.uint32)
 
 
 def apply_fragment_ops(fb: Framebuffer, x, y, z, rgba, params: FragmentOpsParams) -> None:
@@ -315,10 +325,10 @@ def _clear_region(fb: Framebuffer, scissor):
     return slice(y0, y1), slice(x0, x1), full
 
 
-def _clear_depth_value(d: float, via_quad: bool) -> int:
-    """The 24-bit value a depth clear stores (measured on softpipe).
+def _clear_depth_value(d: float, via_quad: bool, bits: int = 24) -> int:
+    """The value a depth clear stores in a ``bits``-bit buffer (measured on softpipe).
 
-    A plain clear packs ``round(d * 0xffffff)`` (util_pack_z).  When Mesa's
+    A plain clear packs ``round(d * (2^bits - 1))`` (util_pack_z).  When Mesa's
     state tracker clears with a quad instead, the clear depth goes through
     the vertex pipeline as NDC ``2d - 1`` (float32), the viewport transform
     ``z * 0.5f + 0.5f`` and the fragment conversion (truncation).
@@ -327,10 +337,10 @@ def _clear_depth_value(d: float, via_quad: bool) -> int:
     if not via_quad:
         # Round the exact double product (0.3 -> 5033164, 0.5 -> 8388608);
         # floor(x + 0.5) would round 5033164.49999... up.
-        return int(round(d * DEPTH_MAX))
+        return int(round(d * ((1 << bits) - 1)))
     ndc = np.float32(d * 2.0 - 1.0)
     zw = np.float32(np.float32(ndc * np.float32(0.5)) + np.float32(0.5))
-    return int(fragment_depth_to_uint24(zw))
+    return int(fragment_depth(zw, bits))
 
 
 def clear_buffers(fb: Framebuffer, **kw) -> None:
@@ -395,7 +405,7 @@ def record_clear(
         # Z24S8 buffer); the quad stores the fragment depth, not util_pack_z.
         via_quad = (not full) or (clear_stencil and stencil_mask != 0xFF)
         ints[L.C_DEPTH] = 1
-        ints[L.C_DEPTH_VALUE] = _clear_depth_value(depth, via_quad)
+        ints[L.C_DEPTH_VALUE] = _clear_depth_value(depth, via_quad, fb.depth_bits)
     if clear_stencil and stencil_mask:
         ints[L.C_STENCIL_MASK] = stencil_mask
         ints[L.C_STENCIL_VALUE] = int(stencil) & 0xFF

@@ -98,6 +98,22 @@ def depth_to_uint24(z):
 
 
 @njit(cache=True, inline="always")
+def depth_to_uint(z, bits):
+    """Fragment depth -> the depth buffer's integer (convert_quad_depth): Z24 and
+    Z16 scale the float32 depth in float32, Z32_UNORM in double; all truncate."""
+    if bits == 24:
+        return depth_to_uint24(z)
+    zf = np.float32(z)
+    if not (zf > _F0):
+        zf = _F0
+    elif zf > _F1:
+        zf = _F1
+    if bits == 16:
+        return np.uint32(np.float32(zf * np.float32(65535.0)))
+    return np.uint32(np.float64(zf) * 4294967295.0)
+
+
+@njit(cache=True, inline="always")
 def _compare(func, a, b):
     """``a FUNC b`` (fragment value on the left, as GL states the tests)."""
     if func == _LESS:

@@ -42,7 +42,7 @@ from .combine import (ROW_CONSTANT, ROW_PREVIOUS, ROW_PRIMARY, ROW_TEXTURE0, ROW
                       SRC_CONSTANT, SRC_PREVIOUS, SRC_PRIMARY, SRC_ROWS, SRC_TEXTURE,
                       SRC_TEXTURE0, combine_unit)
 from .fragment import (_alpha_factor, _clamp01, _combine, _compare, _pack4, _rgb_factor,
-                       _stencil_op, _unpack, depth_to_uint24, float_to_ubyte)
+                       _stencil_op, _unpack, depth_to_uint, float_to_ubyte)
 from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MASK,
                      C_STENCIL_VALUE, C_X0, C_X1, C_Y0, C_Y1, CLEAR, F_ALPHA_REF,
                      F_BLEND_COLOR, F_FOG, F_FOG_COLOR, F_UNIT0, FB_HAS_ALPHA, FRAGMENTS,
@@ -62,14 +62,16 @@ from .sample import EWA_LUT, LOG2_TABLE, SF_ROWS, SI_ROWS, TEX_1D, TEX_3D, TEX_C
 
 BATCH = 128
 
-# framebuffer config (fb_t[5]): width, height, tile size, tiles across, tiles down, flags
+# framebuffer config (fb_t[5]): width, height, tile size, tiles across, tiles down, flags,
+# depth bits
 CFG_W = 0
 CFG_H = 1
 CFG_TILE = 2
 CFG_NTX = 3
 CFG_NTY = 4
 CFG_FLAGS = 5
-N_CFG = 6
+CFG_DEPTH_BITS = 6
+N_CFG = 7
 
 # Fog modes (texgl.pipeline.modes.FogMode)
 _FOG_LINEAR = 0
@@ -318,8 +320,8 @@ def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
 
 @njit(cache=True, error_model="numpy")
 def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
-                 color, colorf, depth, stencil, hs, has_alpha, inv, src, extra, tc, dv, sf, sv,
-                 vals):
+                 color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc, dv, sf,
+                 sv, vals):
     """Shade fragments 0..m-1 of one primitive (positions ``pos``) and write them.
 
     ``o`` is the offset of the primitive's planes.  Explicit fragments
@@ -340,9 +342,9 @@ def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
     if depth_on:
         for i in range(m):
             if fragments:
-                zq[i] = depth_to_uint24(frag_z[pos[2, i]])
+                zq[i] = depth_to_uint(frag_z[pos[2, i]], dbits)
             else:
-                zq[i] = depth_to_uint24(_ev(planes, o, 1, pos[0, i] + 0.5, pos[1, i] + 0.5))
+                zq[i] = depth_to_uint(_ev(planes, o, 1, pos[0, i] + 0.5, pos[1, i] + 0.5), dbits)
     early = si[S_EARLY] != 0
     if early and tests:
         n = 0
@@ -566,6 +568,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
     hs = cfg[CFG_H]
     tsize = cfg[CFG_TILE]
     has_alpha = (cfg[CFG_FLAGS] & FB_HAS_ALPHA) != 0
+    dbits = cfg[CFG_DEPTH_BITS]
     tx = t % cfg[CFG_NTX]
     ty = t // cfg[CFG_NTX]
     # The tile in texgl's y-up frame; tiles are counted from the top row down
@@ -608,7 +611,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
                 m, f = _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos)
                 if m:
                     _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
-                                 color, colorf, depth, stencil, hs, has_alpha, inv, src, extra,
+                                 color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra,
                                  tc, dv, sf, sv, vals)
             continue
         n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
@@ -619,7 +622,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
                 pos[1, i] = cover[1, b0 + i]
                 pos[2, i] = cover[2, b0 + i]
             _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
-                         color, colorf, depth, stencil, hs, has_alpha, inv, src, extra, tc,
+                         color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc,
                          dv, sf, sv, vals)
 
 
