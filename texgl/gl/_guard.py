@@ -25,6 +25,7 @@ is one extra Python frame per call.
 
 from __future__ import annotations
 
+import ctypes
 import functools
 import inspect
 import math
@@ -34,6 +35,7 @@ import numpy as np
 
 from ..errors import ArgumentError, ArgumentTypeError, ArgumentValueError, Error, GLError
 from . import _context as C
+from . import lists
 
 __all__ = ["guard", "install", "translate"]
 
@@ -262,29 +264,70 @@ def _from_user_code(exc: BaseException) -> bool:
 
 
 def guard(fn, name: str | None = None):
-    """Wrap entry point ``fn`` (see the module docstring).  Idempotent."""
+    """Wrap entry point ``fn`` (see the module docstring).  Idempotent.
+
+    The guard is the one wrapper around an entry point, so a call pays for
+    one extra Python frame: it also unwraps ctypes scalars (``GLuint(3)``:
+    PyOpenGL passes their value to C, texgl.\_surface.accepts_ctypes) and,
+    when ``fn`` is a display-list recorder (texgl.gl.lists.recordable), does
+    the recorder's check itself around the function it records.
+    """
     if getattr(fn, "_texgl_guarded", False):
         return fn
     fname = name or fn.__name__
+    target = fn.__wrapped__ if getattr(fn, "_texgl_recordable", False) else None
+    simple = ctypes._SimpleCData
 
-    @functools.wraps(fn)
-    def entry(*args, **kwargs):
-        try:
-            return fn(*args, **kwargs)
-        except (Error, NotImplementedError):
-            raise
-        except MemoryError as exc:
-            err = _out_of_memory(fname, args, exc)
-            if err is None:
-                return None
-            raise err from exc
-        except _TRANSLATED as exc:
-            if isinstance(exc, ArgumentError) or _from_user_code(exc):
-                raise
-            raise translate(fname, fn, args, kwargs, exc) from exc
+    def failed(exc, args, kwargs):
+        if isinstance(exc, (Error, NotImplementedError)):
+            return None
+        if isinstance(exc, MemoryError):
+            return _out_of_memory(fname, args, exc), True
+        if isinstance(exc, ArgumentError) or _from_user_code(exc):
+            return None
+        return translate(fname, fn, args, kwargs, exc), False
 
+    if target is None:
+        def entry(*args, **kwargs):
+            for a in args:
+                if isinstance(a, simple):
+                    args = tuple(x.value if isinstance(x, simple) else x for x in args)
+                    break
+            try:
+                return fn(*args, **kwargs)
+            except _CAUGHT as exc:
+                return _reraise(failed(exc, args, kwargs), exc)
+    else:
+        def entry(*args, **kwargs):
+            for a in args:
+                if isinstance(a, simple):
+                    args = tuple(x.value if isinstance(x, simple) else x for x in args)
+                    break
+            try:
+                if lists._ACTIVE:
+                    return lists._compile_call(target, args, kwargs)
+                return target(*args, **kwargs)
+            except _CAUGHT as exc:
+                return _reraise(failed(exc, args, kwargs), exc)
+
+    functools.update_wrapper(entry, fn)
     entry._texgl_guarded = True
+    entry.texgl_ctypes = True
     return entry
+
+
+_CAUGHT = (MemoryError,) + _TRANSLATED
+
+
+def _reraise(outcome, exc):
+    """Raise what ``guard``'s ``failed`` decided: the original error, a translated one,
+    or for GL_OUT_OF_MEMORY with error checking off nothing (the error is recorded)."""
+    if outcome is None:
+        raise exc
+    err, oom = outcome
+    if err is None and oom:
+        return None
+    raise err from exc
 
 
 def install(module, prefixes=("gl",), names=None) -> None:

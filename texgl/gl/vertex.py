@@ -203,6 +203,67 @@ for _s in ("f", "d"):
     _define(f"glFogCoord{_s}vEXT", _b)
 
 
+# The float and double forms programs call per vertex, written out: the same
+# results as the generated ones above, with less Python work per call.
+
+def _current():
+    ctx = C._tls.ctx
+    return C.current() if ctx is None else ctx
+
+
+def _fast_vertex(name, n):
+    if n == 2:
+        def vertex(x, y):
+            st = _current().state
+            if st.batch is not None:
+                st.batch.add((float(x), float(y), 0.0, 1.0), st.current.short_record())
+    else:
+        def vertex(x, y, z):
+            st = _current().state
+            if st.batch is not None:
+                st.batch.add((float(x), float(y), float(z), 1.0), st.current.short_record())
+    _define(name, vertex)
+
+
+def _fast_texcoord2(name):
+    def texcoord(s, t):
+        cur = _current().state.current
+        cur.texcoords[0] = (float(s), float(t), 0.0, 1.0)
+        cur._record = None
+    _define(name, texcoord)
+
+
+def _fast_color(name, n):
+    if n == 3:
+        def color(red, green, blue):
+            cur = _current().state.current
+            cur.color = (float(red), float(green), float(blue), 1.0)
+            cur._record = None
+    else:
+        def color(red, green, blue, alpha):
+            cur = _current().state.current
+            cur.color = (float(red), float(green), float(blue), float(alpha))
+            cur._record = None
+    _define(name, color)
+
+
+def _fast_normal(name):
+    def normal(nx, ny, nz):
+        cur = _current().state.current
+        cur.normal = (float(nx), float(ny), float(nz))
+        cur._record = None
+    _define(name, normal)
+
+
+for _s in ("f", "d"):
+    _fast_vertex(f"glVertex2{_s}", 2)
+    _fast_vertex(f"glVertex3{_s}", 3)
+    _fast_texcoord2(f"glTexCoord2{_s}")
+    _fast_color(f"glColor3{_s}", 3)
+    _fast_color(f"glColor4{_s}", 4)
+    _fast_normal(f"glNormal3{_s}")
+
+
 def _make_multitex(n, suffix):
     conv = _plain(suffix)
     name = f"glMultiTexCoord{n}{suffix}"
