@@ -58,7 +58,7 @@ def progress(items: Iterable[T], *, desc: str, total: int | None = None,
         total = len(items)
     bar = tqdm(items, desc=desc, total=total, unit=unit, file=sys.stderr,
                disable=not enabled(quiet), dynamic_ncols=True, mininterval=0.25,
-               bar_format="{desc}: {n_fmt}/{total_fmt} |{bar}| {elapsed}<{remaining} {postfix}")
+               bar_format="{desc}: {n_fmt}/{total_fmt} |{bar}| {elapsed}<{remaining}{postfix}")
     with bar:
         for item in bar:
             if name is not None:
