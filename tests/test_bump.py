@@ -285,7 +285,13 @@ def _captured(monkeypatch, draw):
     import texgl.GLU as GLU
     from texgl.state import draw as state_draw
     segments = []
-    monkeypatch.setattr(state_draw, "draw_segments", lambda ctx, segs: segments.extend(segs))
+    def capture_runs(ctx, runs, positions, records):
+        for _kind, modes, starts, rows in runs:
+            for i, mode in enumerate(modes):
+                sl = slice(rows.start + starts[i], rows.start + starts[i + 1])
+                segments.append((mode, positions[sl], records[sl]))
+
+    monkeypatch.setattr(state_draw, "draw_runs", capture_runs)
     texgl.Context(16, 16)
     q = GLU.gluNewQuadric()
     GLU.gluQuadricTexture(q, True)

@@ -32,13 +32,21 @@ def prims(ctx, monkeypatch):
                     records[:, VertexRecord.NORMAL].copy(),
                     records[:, VertexRecord.TEX0:VertexRecord.TEX0 + 2].copy()))
 
-    def capture_segments(_ctx, segments):
-        for mode, positions, records in segments:
-            capture(_ctx, mode, positions, records)
+    def capture_runs(_ctx, runs, positions, records):
+        for mode, p, r in state_draw_segments(runs, positions, records):
+            capture(_ctx, mode, p, r)
 
     monkeypatch.setattr(state_draw, "draw", capture)
-    monkeypatch.setattr(state_draw, "draw_segments", capture_segments)
+    monkeypatch.setattr(state_draw, "draw_runs", capture_runs)
     return out
+
+
+def state_draw_segments(runs, positions, records):
+    """The (mode, positions, records) segments of state.draw.draw_runs' arguments."""
+    for _kind, modes, starts, rows in runs:
+        for i, mode in enumerate(modes):
+            sl = slice(rows.start + starts[i], rows.start + starts[i + 1])
+            yield mode, positions[sl], records[sl]
 
 
 def quadric(style=GLU.GLU_FILL, normals=GLU.GLU_SMOOTH, orientation=GLU.GLU_OUTSIDE, tex=False):
@@ -177,6 +185,39 @@ def test_sphere_flat_fan_apex_keeps_previous_normal(prims):
     b = math.pi * 0.5 / 4
     np.testing.assert_allclose(nrm[2], (math.sin(a) * math.sin(b), math.cos(a) * math.sin(b),
                                         math.cos(b)), atol=1e-6)
+
+
+def test_a_recorded_tessellation_takes_the_attributes_current_at_each_call(prims):
+    # The tessellation is kept per parameters (issue 8), but what quad.c leaves
+    # to the caller stays the caller's: the normal before its first glNormal,
+    # the texture coordinate when texturing is off, and the colour.
+    q = quadric(normals=GLU.GLU_FLAT)
+    for normal, color in (((0.0, 0.6, 0.8), (1.0, 0.0, 0.0, 1.0)),
+                          ((0.8, 0.0, 0.6), (0.0, 1.0, 0.0, 0.5))):
+        GL.glNormal3f(*normal)
+        GL.glColor4f(*color)
+        GL.glTexCoord2f(0.25, 0.75)
+        GLU.gluSphere(q, 1.0, 6, 4)
+    first, second = prims[:len(prims) // 2], prims[len(prims) // 2:]
+    assert [p[0] for p in first] == [p[0] for p in second]
+    for a, b in zip(first, second):
+        np.testing.assert_array_equal(a[1], b[1])
+    np.testing.assert_allclose(first[0][2][0], (0.0, 0.6, 0.8), atol=1e-7)
+    np.testing.assert_allclose(second[0][2][0], (0.8, 0.0, 0.6), atol=1e-7)
+    np.testing.assert_array_equal(first[0][2][2:], second[0][2][2:])
+    np.testing.assert_allclose(second[0][3], np.broadcast_to((0.25, 0.75), second[0][3].shape))
+
+
+def test_the_recorded_colour_is_the_current_one(ctx, monkeypatch):
+    colors = []
+    monkeypatch.setattr(state_draw, "draw_runs", lambda _c, runs, p, r: colors.append(
+        r[:, VertexRecord.COLOR].copy()))
+    q = quadric()
+    GL.glColor3f(1.0, 0.0, 0.0)
+    GLU.gluCylinder(q, 1.0, 0.5, 1.0, 5, 2)
+    GL.glColor3f(0.0, 0.0, 1.0)
+    GLU.gluCylinder(q, 1.0, 0.5, 1.0, 5, 2)
+    assert (colors[0] == (1, 0, 0, 1)).all() and (colors[1] == (0, 0, 1, 1)).all()
 
 
 def test_sphere_inside_flips_normals_and_winding(prims):

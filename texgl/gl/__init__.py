@@ -50,3 +50,4 @@ def _install_guards() -> None:
 
 _install_display_lists()
 _install_guards()
+importlib.import_module(f"{__name__}.vertex").install_fast_paths()

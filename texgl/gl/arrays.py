@@ -13,6 +13,7 @@ import numpy as np
 
 from ..pipeline.modes import Primitive
 from ..pipeline.vertex import VertexRecord
+from ..state import draw as state_draw
 from . import _check as V
 from . import _context as C
 from . import constants as K
@@ -166,36 +167,45 @@ def _normalize(values, type_):
     return ((2.0 * v + 1.0) / (2.0 ** bits - 1)).astype(np.float32)
 
 
-def gather(st, indices: np.ndarray):
-    """Positions (float64 (n, 4)) and records for the array elements ``indices``.
+def gather(st, rows):
+    """Positions (float64 (n, 4)) and records for the array elements ``rows``.
 
-    Returns None when an index lies past the end of an enabled array.
+    ``rows`` is a slice (glDrawArrays: first .. first + count - 1) or an int64
+    index array.  The records reach the last texture unit with an enabled
+    array or current coordinates (draws pad the others, state.gl_state.pad_records).
+    Returns None when an element lies past the end of an enabled array.
     """
     arrays = st.arrays
-    n = indices.shape[0]
-    records = np.empty((n, VertexRecord.WIDTH), np.float32)
-    records[:] = np.asarray(st.current.record(), np.float32)
-    positions = np.zeros((n, 4), np.float64)
-    positions[:, 3] = 1.0
-    vtx = arrays.vertex
-    # (array, record columns, integer values normalised?)
-    sources = [(vtx, None, False), (arrays.color, VertexRecord.COLOR, True),
-               (arrays.secondary_color, VertexRecord.SECONDARY, True),
-               (arrays.normal, VertexRecord.NORMAL, True),
-               (arrays.fog_coord, slice(VertexRecord.FOG, VertexRecord.FOG + 1), False)]
-    sources += [(tc, VertexRecord.texcoord(u), False) for u, tc in enumerate(arrays.texcoord)]
+    if isinstance(rows, slice):
+        n, last = rows.stop - rows.start, rows.stop - 1
+    else:
+        n = rows.shape[0]
+        lo, last = _index_range(rows)
+        if lo < 0:
+            return None
+    sources = _attribute_sources(arrays)
+    base = st.current.short_record()
+    width = max(len(base), max((cols.stop for _, cols, _ in sources if cols.start
+                                >= VertexRecord.TEX0), default=0))
+    records = np.empty((n, width), np.float32)
+    records[:] = _padded_record(base, width)
+    positions = np.empty((n, 4), np.float64)
+    vtx = _array_data(arrays.vertex) if arrays.vertex.enabled else None
+    if vtx is None:
+        positions[:] = (0.0, 0.0, 0.0, 1.0)
+    else:
+        if last >= vtx.shape[0]:
+            return None
+        size = arrays.vertex.size
+        positions[:, :size] = vtx[rows]
+        positions[:, size:] = (0.0, 0.0, 0.0, 1.0)[size:]
     for arr, cols, normalized in sources:
-        data = _array_data(arr) if arr.enabled else None
+        data = _array_data(arr)
         if data is None:
             continue
-        if n and indices.max() >= data.shape[0]:
+        if last >= data.shape[0]:
             return None
-        vals = data[indices]
-        if cols is None:
-            positions[:, : arr.size] = vals
-            if arr.size == 2:
-                positions[:, 2] = 0.0
-            continue
+        vals = data[rows]
         if normalized:
             vals = _normalize(vals, arr.type_name)
         width = cols.stop - cols.start
@@ -205,8 +215,51 @@ def gather(st, indices: np.ndarray):
             block[:, 3] = 1.0
         if cols.start >= VertexRecord.TEX0 and arr.size < 4:
             block[:, arr.size:] = (0.0, 0.0, 0.0, 1.0)[arr.size:]
-        records[:, cols] = block
     return positions, records
+
+
+def _index_range(rows: np.ndarray) -> tuple:
+    """(smallest, largest) of the indices, (0, -1) for none.  A few indices are
+    compared in Python: a NumPy reduction costs more than the draw's other checks."""
+    if rows.shape[0] <= 32:
+        values = rows.tolist()
+        return (min(values), max(values)) if values else (0, -1)
+    return int(rows.min()), int(rows.max())
+
+
+def _attribute_sources(arrays) -> list:
+    """The enabled attribute arrays other than the vertex array, as
+    (array, record columns, integer values normalised?) (spec 2.8)."""
+    out = []
+    for arr, cols, normalized in ((arrays.color, VertexRecord.COLOR, True),
+                                  (arrays.secondary_color, VertexRecord.SECONDARY, True),
+                                  (arrays.normal, VertexRecord.NORMAL, True),
+                                  (arrays.fog_coord, _FOG_COLUMNS, False)):
+        if arr.enabled:
+            out.append((arr, cols, normalized))
+    for u, tc in enumerate(arrays.texcoord):
+        if tc.enabled:
+            out.append((tc, VertexRecord.texcoord(u), False))
+    return out
+
+
+_FOG_COLUMNS = slice(VertexRecord.FOG, VertexRecord.FOG + 1)
+_PADDED: dict = {}
+
+
+def _padded_record(record: tuple, width: int) -> np.ndarray:
+    """``record`` (CurrentState.short_record) as float32, widened to ``width`` columns
+    with default texture coordinates; the last few are kept (a program's current
+    attributes rarely change between its array draws)."""
+    key = (record, width)
+    got = _PADDED.get(key)
+    if got is None:
+        if len(_PADDED) > 64:
+            _PADDED.clear()
+        got = np.asarray(record + (0.0, 0.0, 0.0, 1.0) * ((width - len(record)) // 4),
+                         np.float32)
+        _PADDED[key] = got
+    return got
 
 
 def _primitive(op, args, mode):
@@ -242,8 +295,7 @@ def _draw(op, args, mode, indices):
     got = gather(st, indices)
     if got is None:
         return C.invalid_operation(op, *args, hint="index beyond the end of an enabled array")
-    from ..state.draw import draw
-    draw(ctx, prim, *got)
+    state_draw.draw(ctx, prim, *got)
 
 
 def glDrawArrays(mode, first, count):
@@ -276,14 +328,14 @@ def glDrawArrays(mode, first, count):
             f"elements {f} .. {f + n - 1} go beyond the {rows} of the enabled arrays"))
     if not V.fits(op, args, n * V.VERTEX_BYTES, f"drawing {n} vertices"):
         return
-    _draw(op, args, mode, np.arange(f, f + n))
+    _draw(op, args, mode, slice(f, f + n))
 
 
 def _indices(data, dtype, count):
     if isinstance(data, (bytes, bytearray, memoryview)):
         idx = np.frombuffer(bytes(data), dtype)
     else:
-        idx = np.asarray(data).reshape(-1).astype(dtype)
+        idx = np.asarray(data).reshape(-1).astype(dtype, copy=False)
     return idx[:count].astype(np.int64)
 
 

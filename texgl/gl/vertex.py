@@ -10,13 +10,17 @@ batch goes down the pipeline (no per-vertex pipeline work in Python).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..errors import ArgumentTypeError
 from ..pipeline.modes import Primitive
+from ..state import draw as state_draw
 from ..state.gl_state import ImmediateBatch
 from ..state import limits
 from . import _context as C
+from . import lists
 from .constants import GL_TEXTURE0
 
 # Integer -> float conversion of colours and normals (spec 2.7, table 2.9, the
@@ -88,8 +92,7 @@ def glEnd():
     st.batch = None
     if len(batch):
         positions, records = batch.arrays()
-        from ..state.draw import draw
-        draw(ctx, batch.mode, positions, records)
+        state_draw.draw(ctx, batch.mode, positions, records)
     C.check_deferred("glEnd")
 
 
@@ -204,64 +207,113 @@ for _s in ("f", "d"):
 
 
 # The float and double forms programs call per vertex, written out: the same
-# results as the generated ones above, with less Python work per call.
+# results as the generated ones above, with less Python work per call.  They
+# are installed over the finished entry points (install_fast_paths, after the
+# display-list and guard wrappers) and hand every call they are not sure of --
+# a display list being compiled, no context in this thread, an argument float()
+# does not take (a ctypes scalar) -- to that entry point.
 
-def _current():
-    ctx = C._tls.ctx
-    return C.current() if ctx is None else ctx
-
-
-def _fast_vertex(name, n):
+def _fast_vertex(slow, n):
+    tls = C._tls
     if n == 2:
         def vertex(x, y):
-            st = _current().state
+            ctx = tls.ctx
+            if ctx is None or lists._ACTIVE:
+                return slow(x, y)
+            try:
+                position = (float(x), float(y), 0.0, 1.0)
+            except Exception:
+                return slow(x, y)
+            st = ctx.state
             if st.batch is not None:
-                st.batch.add((float(x), float(y), 0.0, 1.0), st.current.short_record())
+                st.batch.add(position, st.current.short_record())
     else:
         def vertex(x, y, z):
-            st = _current().state
+            ctx = tls.ctx
+            if ctx is None or lists._ACTIVE:
+                return slow(x, y, z)
+            try:
+                position = (float(x), float(y), float(z), 1.0)
+            except Exception:
+                return slow(x, y, z)
+            st = ctx.state
             if st.batch is not None:
-                st.batch.add((float(x), float(y), float(z), 1.0), st.current.short_record())
-    _define(name, vertex)
+                st.batch.add(position, st.current.short_record())
+    return vertex
 
 
-def _fast_texcoord2(name):
+def _fast_texcoord2(slow):
+    tls = C._tls
+
     def texcoord(s, t):
-        cur = _current().state.current
-        cur.texcoords[0] = (float(s), float(t), 0.0, 1.0)
+        ctx = tls.ctx
+        if ctx is None or lists._ACTIVE:
+            return slow(s, t)
+        try:
+            value = (float(s), float(t), 0.0, 1.0)
+        except Exception:
+            return slow(s, t)
+        cur = ctx.state.current
+        cur.texcoords[0] = value
         cur._record = None
-    _define(name, texcoord)
+    return texcoord
 
 
-def _fast_color(name, n):
+def _fast_attribute(slow, n, attr, pad):
+    """glColor3/4 (pad to alpha 1) and glNormal3: float and double forms store
+    their values unchanged (spec 2.7: only integer forms are normalised)."""
+    tls = C._tls
     if n == 3:
-        def color(red, green, blue):
-            cur = _current().state.current
-            cur.color = (float(red), float(green), float(blue), 1.0)
+        def attribute(a, b, c):
+            ctx = tls.ctx
+            if ctx is None or lists._ACTIVE:
+                return slow(a, b, c)
+            try:
+                value = (float(a), float(b), float(c)) + pad
+            except Exception:
+                return slow(a, b, c)
+            cur = ctx.state.current
+            setattr(cur, attr, value)
             cur._record = None
     else:
-        def color(red, green, blue, alpha):
-            cur = _current().state.current
-            cur.color = (float(red), float(green), float(blue), float(alpha))
+        def attribute(a, b, c, d):
+            ctx = tls.ctx
+            if ctx is None or lists._ACTIVE:
+                return slow(a, b, c, d)
+            try:
+                value = (float(a), float(b), float(c), float(d))
+            except Exception:
+                return slow(a, b, c, d)
+            cur = ctx.state.current
+            cur.color = value
             cur._record = None
-    _define(name, color)
+    return attribute
 
 
-def _fast_normal(name):
-    def normal(nx, ny, nz):
-        cur = _current().state.current
-        cur.normal = (float(nx), float(ny), float(nz))
-        cur._record = None
-    _define(name, normal)
+def _fast_paths() -> dict:
+    paths = {}
+    for s in ("f", "d"):
+        paths[f"glVertex2{s}"] = lambda slow: _fast_vertex(slow, 2)
+        paths[f"glVertex3{s}"] = lambda slow: _fast_vertex(slow, 3)
+        paths[f"glTexCoord2{s}"] = _fast_texcoord2
+        paths[f"glColor3{s}"] = lambda slow: _fast_attribute(slow, 3, "color", (1.0,))
+        paths[f"glColor4{s}"] = lambda slow: _fast_attribute(slow, 4, "color", ())
+        paths[f"glNormal3{s}"] = lambda slow: _fast_attribute(slow, 3, "normal", ())
+    return paths
 
 
-for _s in ("f", "d"):
-    _fast_vertex(f"glVertex2{_s}", 2)
-    _fast_vertex(f"glVertex3{_s}", 3)
-    _fast_texcoord2(f"glTexCoord2{_s}")
-    _fast_color(f"glColor3{_s}", 3)
-    _fast_color(f"glColor4{_s}", 4)
-    _fast_normal(f"glNormal3{_s}")
+def install_fast_paths() -> None:
+    """Put the per-vertex fast paths in front of the wrapped entry points (idempotent;
+    texgl.gl's import does it once every wrapper is in place)."""
+    for name, make in _fast_paths().items():
+        slow = _ns[name]
+        if getattr(slow, "_texgl_fast", False):
+            continue
+        fast = make(slow)
+        functools.update_wrapper(fast, slow)
+        fast._texgl_fast = fast._texgl_guarded = fast._texgl_recordable = True
+        fast.texgl_ctypes = True
+        _ns[name] = fast
 
 
 def _make_multitex(n, suffix):

@@ -48,6 +48,7 @@ the quadric issued, as after SGI's glNormal3f/glTexCoord2f calls.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 
@@ -217,80 +218,172 @@ def gluQuadricTexture(quad, textureCoords):
     _quadric("gluQuadricTexture", quad).texture = bool(textureCoords)
 
 
-# --- batch emission --------------------------------------------------------------------
+# --- tessellations, recorded once per parameters -----------------------------------------
 
 _NAN3 = np.full(3, np.nan, np.float32)
+_DEFAULT_TEX = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
 
 
-class _Emitter:
-    """Draws primitives with the current attributes, tracking glNormal/glTexCoord state.
+class _Recorder:
+    """Collects a quadric's primitives (SGI's glBegin/glNormal/glTexCoord/glVertex
+    sequence) independently of the current attributes, as a :class:`Tessellation`.
 
     Normals given as NaN rows mean "no glNormal before this vertex": the
-    vertex keeps the normal current at that point of SGI's call sequence.
+    vertex keeps the normal current at that point of SGI's call sequence,
+    which before the quadric's first glNormal is the normal current before
+    the call (marked to be filled in at draw time).  Texture coordinates
+    likewise.
     """
 
-    def __init__(self, ctx):
-        self.ctx = ctx
-        cur = ctx.state.current
-        self.base = np.asarray(cur.record(), np.float32)
-        self.normal = np.asarray(cur.normal, np.float32)
-        self.texcoord = np.asarray(cur.texcoords[0], np.float32)
+    def __init__(self):
+        self.normal = None           # the normal current so far; None: the caller's
+        self.texcoord = None
         self.normal_set = False
         self.texcoord_set = False
-        self.pending = []            # drawn together by finish(), in order
+        self.prims = []
 
     def prim(self, mode, verts, normals=None, tex=None):
         n = verts.shape[0]
         if n == 0:
             return
-        rec = np.empty((n, VertexRecord.WIDTH), np.float32)
-        rec[:] = self.base
         if normals is not None:
             normals = np.asarray(normals, np.float32)
             valid = ~np.isnan(normals[:, 0])
             last = np.maximum.accumulate(np.where(valid, np.arange(n), -1))
-            filled = np.where((last >= 0)[:, None], normals[np.maximum(last, 0)], self.normal)
-            self.normal = filled[-1].copy()
+            filled = normals[np.maximum(last, 0)]
+            before = last < 0
+            inherit_n = None
+            if before.any():
+                if self.normal is None:
+                    filled[before] = 0.0
+                    inherit_n = before
+                else:
+                    filled[before] = self.normal
+            if valid.any():
+                self.normal = filled[-1].copy()
             self.normal_set = True
         else:
-            filled = self.normal
-        rec[:, VertexRecord.NORMAL] = filled
+            filled = np.empty((n, 3), np.float32)
+            filled[:] = 0.0 if self.normal is None else self.normal
+            inherit_n = np.ones(n, bool) if self.normal is None else None
+        block = np.empty((n, 4), np.float32)
+        inherit_t = None
         if tex is not None:
-            block = np.empty((n, 4), np.float32)
             block[:, :2] = tex
             block[:, 2:] = (0.0, 1.0)
-            rec[:, VertexRecord.texcoord(0)] = block
             self.texcoord = block[-1].copy()
             self.texcoord_set = True
+        elif self.texcoord is None:
+            block[:] = _DEFAULT_TEX
+            inherit_t = np.ones(n, bool)
         else:
-            rec[:, VertexRecord.texcoord(0)] = self.texcoord
+            block[:] = self.texcoord
         pos = np.ones((n, 4), np.float64)
         pos[:, :3] = verts
-        self.pending.append((mode, pos, rec))
+        self.prims.append((mode, pos, filled, inherit_n, block, inherit_t))
 
     def set_normal(self, nrm):
         self.normal = np.asarray(nrm, np.float32)
         self.normal_set = True
 
-    def finish(self):
-        from ..state.draw import draw_segments
-        draw_segments(self.ctx, self.pending)
-        self.pending = []
-        cur = self.ctx.state.current
-        if self.normal_set:
-            cur.normal = tuple(float(c) for c in self.normal)
-        if self.texcoord_set:
-            cur.texcoords[0] = tuple(float(c) for c in self.texcoord)
+    def tessellation(self) -> "Tessellation":
+        return Tessellation(self)
+
+
+class Tessellation:
+    """A quadric call's vertices, drawn with the attributes current at each draw.
+
+    Attributes
+    ----------
+    runs : list
+        texgl.state.draw.segment_runs' ``(kind, modes, starts, rows)``.
+    positions : ndarray, float64 (n, 4)
+    normals, texcoords : ndarray, float32 (n, 3) and (n, 4)
+    inherit_normal, inherit_texcoord : ndarray of bool (n,) or None
+        Rows that take the normal (texture coordinate) current before the call.
+    last_normal, last_texcoord : ndarray or None
+        What the call leaves current (None: unchanged).
+    """
+
+    def __init__(self, rec: _Recorder):
+        from ..state.draw import segment_runs
+        prims = rec.prims
+        self.runs = segment_runs([(m, p, np.empty((p.shape[0], 0), np.float32))
+                                  for m, p, *_ in prims])[0] if prims else []
+        cat = (lambda k: np.concatenate([p[k] for p in prims])) if prims else None
+        self.positions = cat(1) if prims else np.empty((0, 4))
+        self.normals = cat(2) if prims else np.empty((0, 3), np.float32)
+        self.texcoords = cat(4) if prims else np.empty((0, 4), np.float32)
+        self.inherit_normal = self._mask(prims, 3)
+        self.inherit_texcoord = self._mask(prims, 5)
+        self.last_normal = rec.normal if rec.normal_set else None
+        self.last_texcoord = rec.texcoord if rec.texcoord_set else None
+        self.nbytes = (self.positions.nbytes + self.normals.nbytes + self.texcoords.nbytes
+                       + 2 * self.positions.shape[0])
+
+    @staticmethod
+    def _mask(prims, k):
+        if not any(p[k] is not None for p in prims):
+            return None
+        return np.concatenate([p[k] if p[k] is not None else np.zeros(p[1].shape[0], bool)
+                               for p in prims])
+
+    def draw(self, ctx) -> None:
+        """Draw on ``ctx`` with its current colour, fog coordinate and other units'
+        coordinates; leave the normal and texture coordinate SGI's calls leave."""
+        from ..state.draw import draw_runs
+        cur = ctx.state.current
+        n = self.positions.shape[0]
+        if n:
+            base = np.asarray(cur.short_record(), np.float32)
+            rec = np.empty((n, base.shape[0]), np.float32)
+            rec[:] = base
+            rec[:, VertexRecord.NORMAL] = self.normals
+            if self.inherit_normal is not None:
+                rec[self.inherit_normal, VertexRecord.NORMAL] = cur.normal
+            tex0 = VertexRecord.texcoord(0)
+            rec[:, tex0] = self.texcoords
+            if self.inherit_texcoord is not None:
+                rec[self.inherit_texcoord, tex0] = cur.texcoords[0]
+            draw_runs(ctx, self.runs, self.positions, rec)
+        if self.last_normal is not None:
+            cur.normal = tuple(float(c) for c in self.last_normal)
+        if self.last_texcoord is not None:
+            cur.texcoords[0] = tuple(float(c) for c in self.last_texcoord)
         cur._record = None
 
 
-def _begin(op):
-    """The emitter, or None inside glBegin/glEnd (GLU's own glBegin would fail)."""
+#: Tessellations by (call, parameters, quadric state), least recently used first;
+#: at most _CACHE_BYTES of vertex data is kept.
+_TESSELLATIONS: "OrderedDict[tuple, Tessellation]" = OrderedDict()
+_CACHE_BYTES = 64 << 20
+_cached_bytes = 0
+
+
+def _draw_tessellation(op: str, quad: GLUquadric, params: tuple, build) -> None:
+    """Draw the tessellation of ``op`` with ``params`` for ``quad``'s draw style,
+    normals, orientation and texturing, recording it with ``build(recorder)``
+    the first time.  Between glBegin and glEnd nothing is drawn (GLU's own
+    glBegin would fail with GL_INVALID_OPERATION)."""
+    global _cached_bytes
     ctx = C.current()
     if ctx.state.batch is not None:
         C.invalid_operation(op, hint="GLU quadric between glBegin and glEnd")
-        return None
-    return _Emitter(ctx)
+        return
+    key = (op, params, quad.normals, quad.draw_style, quad.orientation, bool(quad.texture))
+    tess = _TESSELLATIONS.get(key)
+    if tess is None:
+        rec = _Recorder()
+        build(rec)
+        tess = rec.tessellation()
+        if tess.nbytes <= _CACHE_BYTES // 4:
+            _TESSELLATIONS[key] = tess
+            _cached_bytes += tess.nbytes
+            while _cached_bytes > _CACHE_BYTES:
+                _cached_bytes -= _TESSELLATIONS.popitem(last=False)[1].nbytes
+    else:
+        _TESSELLATIONS.move_to_end(key)
+    tess.draw(ctx)
 
 
 def _interleave(a, b):
@@ -350,96 +443,96 @@ def gluCylinder(quad, base, top, height, slices, stacks):
     length = f32(math.sqrt(float(f32(delta * delta)) + height * height))
     if length == 0.0:
         return _error(quad, GLU_INVALID_VALUE)
-    em = _begin("gluCylinder")
-    if em is None:
-        return
-    outside = quad.orientation == GLU_OUTSIDE
-    normals, style, tex = quad.normals, quad.draw_style, quad.texture
-    z_normal = f32(delta / length)
-    xy_ratio = f32(height / float(length))
-    sign = 1.0 if outside else -1.0
 
-    i = np.arange(slices + 1)
-    ang = (2 * _PI * i[:slices].astype(np.float64) / slices).astype(np.float32)
-    sin_, cos_ = _sincos(ang)
-    sin_c, cos_c = np.append(sin_, sin_[0]), np.append(cos_, cos_[0])
-    # Cache2: vertex normals; cache3: face normals at angles (i - 1/2).
-    a64 = ang.astype(np.float64)
-    sin2 = (sign * float(xy_ratio) * np.sin(a64)).astype(np.float32)
-    cos2 = (sign * float(xy_ratio) * np.cos(a64)).astype(np.float32)
-    sin2, cos2 = np.append(sin2, sin2[0]), np.append(cos2, cos2[0])
-    ang3 = (2 * _PI * (i[:slices] - 0.5) / slices).astype(np.float32).astype(np.float64)
-    sin3 = (sign * float(xy_ratio) * np.sin(ang3)).astype(np.float32)
-    cos3 = (sign * float(xy_ratio) * np.cos(ang3)).astype(np.float32)
-    sin3, cos3 = np.append(sin3, sin3[0]), np.append(cos3, cos3[0])
+    def build(em):
+        outside = quad.orientation == GLU_OUTSIDE
+        normals, style, tex = quad.normals, quad.draw_style, quad.texture
+        z_normal = f32(delta / length)
+        xy_ratio = f32(height / float(length))
+        sign = 1.0 if outside else -1.0
 
-    s_tex = f32(1) - _frac(i, slices)                        # 1 - (float) i / slices
+        i = np.arange(slices + 1)
+        ang = (2 * _PI * i[:slices].astype(np.float64) / slices).astype(np.float32)
+        sin_, cos_ = _sincos(ang)
+        sin_c, cos_c = np.append(sin_, sin_[0]), np.append(cos_, cos_[0])
+        # Cache2: vertex normals; cache3: face normals at angles (i - 1/2).
+        a64 = ang.astype(np.float64)
+        sin2 = (sign * float(xy_ratio) * np.sin(a64)).astype(np.float32)
+        cos2 = (sign * float(xy_ratio) * np.cos(a64)).astype(np.float32)
+        sin2, cos2 = np.append(sin2, sin2[0]), np.append(cos2, cos2[0])
+        ang3 = (2 * _PI * (i[:slices] - 0.5) / slices).astype(np.float32).astype(np.float64)
+        sin3 = (sign * float(xy_ratio) * np.sin(ang3)).astype(np.float32)
+        cos3 = (sign * float(xy_ratio) * np.cos(ang3)).astype(np.float32)
+        sin3, cos3 = np.append(sin3, sin3[0]), np.append(cos3, cos3[0])
 
-    def z_at(j):
-        return f32(j * height / stacks)
+        s_tex = f32(1) - _frac(i, slices)                        # 1 - (float) i / slices
 
-    def radius_at(j):
-        return f32(base - float(f32(delta * _frac(j, stacks))))
+        def z_at(j):
+            return f32(j * height / stacks)
 
-    def ring_normals(z):
-        if normals == GLU_FLAT:
-            return _xyz(sin3, cos3, z)
-        if normals == GLU_SMOOTH:
-            return _xyz(sin2, cos2, z)
-        return None
+        def radius_at(j):
+            return f32(base - float(f32(delta * _frac(j, stacks))))
 
-    def ring(j):
-        r, z = radius_at(j), z_at(j)
-        verts = _xyz(r * sin_c, r * cos_c, z)
-        t = _st(s_tex, _frac(j, stacks)) if tex else None
-        em.prim(Primitive.LINE_STRIP, verts, ring_normals(z_normal), t)
+        def ring_normals(z):
+            if normals == GLU_FLAT:
+                return _xyz(sin3, cos3, z)
+            if normals == GLU_SMOOTH:
+                return _xyz(sin2, cos2, z)
+            return None
 
-    if style == GLU_FILL:
-        for j in range(stacks):
-            zl, zh = z_at(j), z_at(j + 1)
-            rl, rh = radius_at(j), radius_at(j + 1)
-            low = _xyz(rl * sin_c, rl * cos_c, zl)
-            high = _xyz(rh * sin_c, rh * cos_c, zh)
-            t_low = _st(s_tex, _frac(j, stacks))
-            t_high = _st(s_tex, _frac(j + 1, stacks))
-            nrm = ring_normals(z_normal)
-            if outside:
-                verts, t = _interleave(low, high), _interleave(t_low, t_high)
-            else:
-                verts, t = _interleave(high, low), _interleave(t_high, t_low)
-            em.prim(Primitive.QUAD_STRIP, verts, None if nrm is None else np.repeat(nrm, 2, axis=0),
-                    t if tex else None)
-    elif style == GLU_POINT:
-        j = np.arange(stacks + 1)
-        z = (j * height / stacks).astype(np.float32)
-        r = (base - (delta * (j.astype(np.float32) / f32(stacks))).astype(np.float64)).astype(np.float32)
-        verts = _xyz((r[None, :] * sin_c[:slices, None]).reshape(-1),
-                     (r[None, :] * cos_c[:slices, None]).reshape(-1), np.tile(z, slices))
-        nrm = None
-        if normals != GLU_NONE:
-            nrm = np.repeat(_xyz(sin2[:slices], cos2[:slices], z_normal), stacks + 1, axis=0)
-        t = None
-        if tex:
-            t = _st(np.repeat(s_tex[:slices], stacks + 1), np.tile(_frac(j, stacks), slices))
-        em.prim(Primitive.POINTS, verts, nrm, t)
-    elif style in (GLU_LINE, GLU_SILHOUETTE):
-        if style == GLU_LINE:
-            for j in range(1, stacks):
-                ring(j)
-        for j in (0, stacks):
-            ring(j)
-        j = np.arange(stacks + 1)
-        z = (j * height / stacks).astype(np.float32)
-        r = (base - (delta * (j.astype(np.float32) / f32(stacks))).astype(np.float64)).astype(np.float32)
-        t_col = _frac(j, stacks)
-        for ii in range(slices):
-            verts = _xyz(r * sin_c[ii], r * cos_c[ii], z)
+        def ring(j):
+            r, z = radius_at(j), z_at(j)
+            verts = _xyz(r * sin_c, r * cos_c, z)
+            t = _st(s_tex, _frac(j, stacks)) if tex else None
+            em.prim(Primitive.LINE_STRIP, verts, ring_normals(z_normal), t)
+
+        if style == GLU_FILL:
+            for j in range(stacks):
+                zl, zh = z_at(j), z_at(j + 1)
+                rl, rh = radius_at(j), radius_at(j + 1)
+                low = _xyz(rl * sin_c, rl * cos_c, zl)
+                high = _xyz(rh * sin_c, rh * cos_c, zh)
+                t_low = _st(s_tex, _frac(j, stacks))
+                t_high = _st(s_tex, _frac(j + 1, stacks))
+                nrm = ring_normals(z_normal)
+                if outside:
+                    verts, t = _interleave(low, high), _interleave(t_low, t_high)
+                else:
+                    verts, t = _interleave(high, low), _interleave(t_high, t_low)
+                em.prim(Primitive.QUAD_STRIP, verts, None if nrm is None else np.repeat(nrm, 2, axis=0),
+                        t if tex else None)
+        elif style == GLU_POINT:
+            j = np.arange(stacks + 1)
+            z = (j * height / stacks).astype(np.float32)
+            r = (base - (delta * (j.astype(np.float32) / f32(stacks))).astype(np.float64)).astype(np.float32)
+            verts = _xyz((r[None, :] * sin_c[:slices, None]).reshape(-1),
+                         (r[None, :] * cos_c[:slices, None]).reshape(-1), np.tile(z, slices))
             nrm = None
             if normals != GLU_NONE:
-                nrm = np.broadcast_to(np.array([sin2[ii], cos2[ii], 0.0], np.float32), (stacks + 1, 3))
-            t = _st(s_tex[ii], t_col) if tex else None
-            em.prim(Primitive.LINE_STRIP, verts, nrm, t)
-    em.finish()
+                nrm = np.repeat(_xyz(sin2[:slices], cos2[:slices], z_normal), stacks + 1, axis=0)
+            t = None
+            if tex:
+                t = _st(np.repeat(s_tex[:slices], stacks + 1), np.tile(_frac(j, stacks), slices))
+            em.prim(Primitive.POINTS, verts, nrm, t)
+        elif style in (GLU_LINE, GLU_SILHOUETTE):
+            if style == GLU_LINE:
+                for j in range(1, stacks):
+                    ring(j)
+            for j in (0, stacks):
+                ring(j)
+            j = np.arange(stacks + 1)
+            z = (j * height / stacks).astype(np.float32)
+            r = (base - (delta * (j.astype(np.float32) / f32(stacks))).astype(np.float64)).astype(np.float32)
+            t_col = _frac(j, stacks)
+            for ii in range(slices):
+                verts = _xyz(r * sin_c[ii], r * cos_c[ii], z)
+                nrm = None
+                if normals != GLU_NONE:
+                    nrm = np.broadcast_to(np.array([sin2[ii], cos2[ii], 0.0], np.float32), (stacks + 1, 3))
+                t = _st(s_tex[ii], t_col) if tex else None
+                em.prim(Primitive.LINE_STRIP, verts, nrm, t)
+
+    _draw_tessellation("gluCylinder", quad, (base, top, height, slices, stacks), build)
 
 
 # --- gluDisk / gluPartialDisk -------------------------------------------------------------
@@ -474,101 +567,101 @@ def _disk(op, quad, inner, outer, slices, loops, start, sweep):
     if sweep < 0:
         start += sweep
         sweep = -sweep
-    em = _begin(op)
-    if em is None:
-        return
-    full = sweep == 360.0
-    slices2 = slices if full else slices + 1
-    outside = quad.orientation == GLU_OUTSIDE
-    normals, style, tex = quad.normals, quad.draw_style, quad.texture
-    delta = f32(outer - inner)
 
-    i = np.arange(slices + 1)
-    offset = f32(start / 180.0 * _PI)
-    ang = (float(offset) + ((_PI * sweep) / 180.0) * i / slices).astype(np.float32)
-    sin_, cos_ = _sincos(ang)
-    if full:
-        sin_[slices], cos_[slices] = sin_[0], cos_[0]
+    def build(em):
+        full = sweep == 360.0
+        slices2 = slices if full else slices + 1
+        outside = quad.orientation == GLU_OUTSIDE
+        normals, style, tex = quad.normals, quad.draw_style, quad.texture
+        delta = f32(outer - inner)
 
-    if normals != GLU_NONE:
-        em.set_normal((0.0, 0.0, 1.0) if outside else (0.0, 0.0, -1.0))
+        i = np.arange(slices + 1)
+        offset = f32(start / 180.0 * _PI)
+        ang = (float(offset) + ((_PI * sweep) / 180.0) * i / slices).astype(np.float32)
+        sin_, cos_ = _sincos(ang)
+        if full:
+            sin_[slices], cos_[slices] = sin_[0], cos_[0]
 
-    def radius_at(j):
-        return f32(outer - float(f32(delta * _frac(j, loops))))
+        if normals != GLU_NONE:
+            em.set_normal((0.0, 0.0, 1.0) if outside else (0.0, 0.0, -1.0))
 
-    def tex_at(r, s, c):
-        tl = f32(float(r) / outer / 2)
-        return _st((tl * s).astype(np.float64) + 0.5, (tl * c).astype(np.float64) + 0.5)
+        def radius_at(j):
+            return f32(outer - float(f32(delta * _frac(j, loops))))
 
-    def circle(j, prim=Primitive.LINE_STRIP):
-        r = radius_at(j)
-        em.prim(prim, _xyz(r * sin_, r * cos_, 0.0), None, tex_at(r, sin_, cos_) if tex else None)
+        def tex_at(r, s, c):
+            tl = f32(float(r) / outer / 2)
+            return _st((tl * s).astype(np.float64) + 0.5, (tl * c).astype(np.float64) + 0.5)
 
-    def radial(ii):
-        j = np.arange(loops + 1)
-        r = (outer - (delta * (j.astype(np.float32) / f32(loops))).astype(np.float64)).astype(np.float32)
-        t = None
-        if tex:
-            tl = (r.astype(np.float64) / outer / 2).astype(np.float32)
-            t = _st((tl * sin_[ii]).astype(np.float64) + 0.5, (tl * cos_[ii]).astype(np.float64) + 0.5)
-        em.prim(Primitive.LINE_STRIP, _xyz(r * sin_[ii], r * cos_[ii], 0.0), None, t)
+        def circle(j, prim=Primitive.LINE_STRIP):
+            r = radius_at(j)
+            em.prim(prim, _xyz(r * sin_, r * cos_, 0.0), None, tex_at(r, sin_, cos_) if tex else None)
 
-    if style == GLU_FILL:
-        if inner == 0.0:
-            finish = loops - 1
-            r = radius_at(loops - 1)
-            order = slice(None, None, -1) if outside else slice(None)
-            rim = _xyz(r * sin_, r * cos_, 0.0)[order]
-            verts = np.concatenate([np.zeros((1, 3), np.float32), rim])
+        def radial(ii):
+            j = np.arange(loops + 1)
+            r = (outer - (delta * (j.astype(np.float32) / f32(loops))).astype(np.float64)).astype(np.float32)
             t = None
             if tex:
-                t = np.concatenate([np.array([[0.5, 0.5]], np.float32), tex_at(r, sin_, cos_)[order]])
-            em.prim(Primitive.TRIANGLE_FAN, verts, None, t)
-        else:
-            finish = loops
-        for j in range(finish):
-            rl, rh = radius_at(j), radius_at(j + 1)
-            low = _xyz(rl * sin_, rl * cos_, 0.0)
-            high = _xyz(rh * sin_, rh * cos_, 0.0)
-            tl, th = tex_at(rl, sin_, cos_), tex_at(rh, sin_, cos_)
-            if outside:
-                verts, t = _interleave(low, high), _interleave(tl, th)
+                tl = (r.astype(np.float64) / outer / 2).astype(np.float32)
+                t = _st((tl * sin_[ii]).astype(np.float64) + 0.5, (tl * cos_[ii]).astype(np.float64) + 0.5)
+            em.prim(Primitive.LINE_STRIP, _xyz(r * sin_[ii], r * cos_[ii], 0.0), None, t)
+
+        if style == GLU_FILL:
+            if inner == 0.0:
+                finish = loops - 1
+                r = radius_at(loops - 1)
+                order = slice(None, None, -1) if outside else slice(None)
+                rim = _xyz(r * sin_, r * cos_, 0.0)[order]
+                verts = np.concatenate([np.zeros((1, 3), np.float32), rim])
+                t = None
+                if tex:
+                    t = np.concatenate([np.array([[0.5, 0.5]], np.float32), tex_at(r, sin_, cos_)[order]])
+                em.prim(Primitive.TRIANGLE_FAN, verts, None, t)
             else:
-                verts, t = _interleave(high, low), _interleave(th, tl)
-            em.prim(Primitive.QUAD_STRIP, verts, None, t if tex else None)
-    elif style == GLU_POINT:
-        j = np.arange(loops + 1)
-        r = (outer - (delta * (j.astype(np.float32) / f32(loops))).astype(np.float64)).astype(np.float32)
-        s_, c_ = sin_[:slices2, None], cos_[:slices2, None]
-        verts = _xyz((r[None, :] * s_).reshape(-1), (r[None, :] * c_).reshape(-1), 0.0)
-        t = None
-        if tex:
-            tl = (r.astype(np.float64) / outer / 2).astype(np.float32)[None, :]
-            t = _st(((tl * s_).astype(np.float64) + 0.5).reshape(-1),
-                    ((tl * c_).astype(np.float64) + 0.5).reshape(-1))
-        em.prim(Primitive.POINTS, verts, None, t)
-    elif style == GLU_LINE:
-        if inner == outer:
-            verts = _xyz((inner * sin_.astype(np.float64)).astype(np.float32),
-                         (inner * cos_.astype(np.float64)).astype(np.float32), 0.0)
+                finish = loops
+            for j in range(finish):
+                rl, rh = radius_at(j), radius_at(j + 1)
+                low = _xyz(rl * sin_, rl * cos_, 0.0)
+                high = _xyz(rh * sin_, rh * cos_, 0.0)
+                tl, th = tex_at(rl, sin_, cos_), tex_at(rh, sin_, cos_)
+                if outside:
+                    verts, t = _interleave(low, high), _interleave(tl, th)
+                else:
+                    verts, t = _interleave(high, low), _interleave(th, tl)
+                em.prim(Primitive.QUAD_STRIP, verts, None, t if tex else None)
+        elif style == GLU_POINT:
+            j = np.arange(loops + 1)
+            r = (outer - (delta * (j.astype(np.float32) / f32(loops))).astype(np.float64)).astype(np.float32)
+            s_, c_ = sin_[:slices2, None], cos_[:slices2, None]
+            verts = _xyz((r[None, :] * s_).reshape(-1), (r[None, :] * c_).reshape(-1), 0.0)
             t = None
             if tex:
-                t = _st((sin_ / f32(2)).astype(np.float64) + 0.5, (cos_ / f32(2)).astype(np.float64) + 0.5)
-            em.prim(Primitive.LINE_STRIP, verts, None, t)
-        else:
-            for j in range(loops + 1):
-                circle(j)
-            for ii in range(slices2):
-                radial(ii)
-    elif style == GLU_SILHOUETTE:
-        if sweep < 360.0:
-            for ii in (0, slices):
-                radial(ii)
-        for j in (0, loops):
-            circle(j)
+                tl = (r.astype(np.float64) / outer / 2).astype(np.float32)[None, :]
+                t = _st(((tl * s_).astype(np.float64) + 0.5).reshape(-1),
+                        ((tl * c_).astype(np.float64) + 0.5).reshape(-1))
+            em.prim(Primitive.POINTS, verts, None, t)
+        elif style == GLU_LINE:
             if inner == outer:
-                break
-    em.finish()
+                verts = _xyz((inner * sin_.astype(np.float64)).astype(np.float32),
+                             (inner * cos_.astype(np.float64)).astype(np.float32), 0.0)
+                t = None
+                if tex:
+                    t = _st((sin_ / f32(2)).astype(np.float64) + 0.5, (cos_ / f32(2)).astype(np.float64) + 0.5)
+                em.prim(Primitive.LINE_STRIP, verts, None, t)
+            else:
+                for j in range(loops + 1):
+                    circle(j)
+                for ii in range(slices2):
+                    radial(ii)
+        elif style == GLU_SILHOUETTE:
+            if sweep < 360.0:
+                for ii in (0, slices):
+                    radial(ii)
+            for j in (0, loops):
+                circle(j)
+                if inner == outer:
+                    break
+
+    _draw_tessellation(op, quad, (inner, outer, slices, loops, start, sweep), build)
 
 
 # --- gluSphere ------------------------------------------------------------------------------
@@ -588,135 +681,135 @@ def gluSphere(quad, radius, slices, stacks):
         return _error(quad, GLU_INVALID_VALUE)
     if not _affordable(op, quad, 2 * (stacks + 1) * (slices + 1), stacks + slices + 2):
         return
-    em = _begin("gluSphere")
-    if em is None:
-        return
-    outside = quad.orientation == GLU_OUTSIDE
-    normals, style, tex = quad.normals, quad.draw_style, quad.texture
-    sign = 1.0 if outside else -1.0
 
-    i = np.arange(slices + 1)
-    j = np.arange(stacks + 1)
-    ang_a = (2 * _PI * i[:slices].astype(np.float64) / slices).astype(np.float32)
-    sin1a, cos1a = _sincos(ang_a)
-    sin1a, cos1a = np.append(sin1a, sin1a[0]), np.append(cos1a, cos1a[0])
-    sin2a, cos2a = sin1a, cos1a
-    ang_b = (_PI * j.astype(np.float64) / stacks).astype(np.float32).astype(np.float64)
-    sin2b = (sign * np.sin(ang_b)).astype(np.float32)
-    cos2b = (sign * np.cos(ang_b)).astype(np.float32)
-    sin1b = (radius * np.sin(ang_b)).astype(np.float32)
-    cos1b = (radius * np.cos(ang_b)).astype(np.float32)
-    sin1b[0] = 0.0                       # "Make sure it comes to a point"
-    sin1b[stacks] = 0.0
-    ang3a = (2 * _PI * (i[:slices] - 0.5) / slices).astype(np.float32)
-    sin3a, cos3a = _sincos(ang3a)
-    sin3a, cos3a = np.append(sin3a, sin3a[0]), np.append(cos3a, cos3a[0])
-    ang3b = (_PI * (j - 0.5) / stacks).astype(np.float32).astype(np.float64)
-    sin3b = (sign * np.sin(ang3b)).astype(np.float32)
-    cos3b = (sign * np.cos(ang3b)).astype(np.float32)
+    def build(em):
+        outside = quad.orientation == GLU_OUTSIDE
+        normals, style, tex = quad.normals, quad.draw_style, quad.texture
+        sign = 1.0 if outside else -1.0
 
-    s_tex = f32(1) - _frac(i, slices)                    # 1 - (float) i / slices
+        i = np.arange(slices + 1)
+        j = np.arange(stacks + 1)
+        ang_a = (2 * _PI * i[:slices].astype(np.float64) / slices).astype(np.float32)
+        sin1a, cos1a = _sincos(ang_a)
+        sin1a, cos1a = np.append(sin1a, sin1a[0]), np.append(cos1a, cos1a[0])
+        sin2a, cos2a = sin1a, cos1a
+        ang_b = (_PI * j.astype(np.float64) / stacks).astype(np.float32).astype(np.float64)
+        sin2b = (sign * np.sin(ang_b)).astype(np.float32)
+        cos2b = (sign * np.cos(ang_b)).astype(np.float32)
+        sin1b = (radius * np.sin(ang_b)).astype(np.float32)
+        cos1b = (radius * np.cos(ang_b)).astype(np.float32)
+        sin1b[0] = 0.0                       # "Make sure it comes to a point"
+        sin1b[stacks] = 0.0
+        ang3a = (2 * _PI * (i[:slices] - 0.5) / slices).astype(np.float32)
+        sin3a, cos3a = _sincos(ang3a)
+        sin3a, cos3a = np.append(sin3a, sin3a[0]), np.append(cos3a, cos3a[0])
+        ang3b = (_PI * (j - 0.5) / stacks).astype(np.float32).astype(np.float64)
+        sin3b = (sign * np.sin(ang3b)).astype(np.float32)
+        cos3b = (sign * np.cos(ang3b)).astype(np.float32)
 
-    def t_tex(jj):
-        return f32(1) - _frac(jj, stacks)                # 1 - (float) j / stacks
+        s_tex = f32(1) - _frac(i, slices)                    # 1 - (float) i / slices
 
-    if style == GLU_FILL:
-        if not tex:
-            start, finish = 1, stacks - 1
-            # Top cap (the j == 0 stack) as a fan around +z.
-            st2, z = sin1b[1], cos1b[1]
-            rim = _xyz(st2 * sin1a, st2 * cos1a, z)
-            order = slice(None, None, -1) if outside else slice(None)
-            nrm = None
-            if normals == GLU_SMOOTH:
-                st3, ct3 = sin2b[1], cos2b[1]
-                apex_n = np.array([[sin2a[0] * sin2b[0], cos2a[0] * sin2b[0], cos2b[0]]], np.float32)
-                nrm = np.concatenate([apex_n, _xyz(sin2a * st3, cos2a * st3, ct3)[order]])
-            elif normals == GLU_FLAT:
-                st3, ct3 = sin3b[1], cos3b[1]
-                if outside:
-                    # i = slices .. 0, normal sin3a[i + 1] set before all but i == slices.
-                    face = _xyz(sin3a[1:] * st3, cos3a[1:] * st3, ct3)[::-1]     # i = slices-1 .. 0
-                    nrm = np.concatenate([_nan_rows(2), face])
-                else:
-                    nrm = np.concatenate([_nan_rows(1), _xyz(sin3a * st3, cos3a * st3, ct3)])
-            verts = np.concatenate([np.array([[0.0, 0.0, radius]], np.float32), rim[order]])
-            em.prim(Primitive.TRIANGLE_FAN, verts, nrm, None)
-            # Bottom cap (the j == stacks - 1 stack) as a fan around -z.
-            st2, z = sin1b[stacks - 1], cos1b[stacks - 1]
-            rim = _xyz(st2 * sin1a, st2 * cos1a, z)
-            order = slice(None) if outside else slice(None, None, -1)
-            nrm = None
-            if normals == GLU_SMOOTH:
-                st3, ct3 = sin2b[stacks - 1], cos2b[stacks - 1]
-                # quad.c indexes the slice cache with ``stacks`` here (see module notes).
-                sa = sin2a[stacks] if stacks <= slices else f32(0.0)
-                ca = cos2a[stacks] if stacks <= slices else f32(0.0)
-                apex_n = np.array([[sa * sin2b[stacks], ca * sin2b[stacks], cos2b[stacks]]], np.float32)
-                nrm = np.concatenate([apex_n, _xyz(sin2a * st3, cos2a * st3, ct3)[order]])
-            elif normals == GLU_FLAT:
-                st3, ct3 = sin3b[stacks], cos3b[stacks]
-                if outside:
-                    nrm = np.concatenate([_nan_rows(1), _xyz(sin3a * st3, cos3a * st3, ct3)])
-                else:
-                    face = _xyz(sin3a[1:] * st3, cos3a[1:] * st3, ct3)[::-1]
-                    nrm = np.concatenate([_nan_rows(2), face])
-            verts = np.concatenate([np.array([[0.0, 0.0, -radius]], np.float32), rim[order]])
-            em.prim(Primitive.TRIANGLE_FAN, verts, nrm, None)
-        else:
-            start, finish = 0, stacks
-        for jj in range(start, finish):
-            z_low, z_high = cos1b[jj], cos1b[jj + 1]
-            st1, st2 = sin1b[jj], sin1b[jj + 1]
-            low = _xyz(st1 * sin1a, st1 * cos1a, z_low)
-            high = _xyz(st2 * sin1a, st2 * cos1a, z_high)
-            t_low, t_high = _st(s_tex, t_tex(jj)), _st(s_tex, t_tex(jj + 1))
-            if outside:
-                verts, t = _interleave(high, low), _interleave(t_high, t_low)
+        def t_tex(jj):
+            return f32(1) - _frac(jj, stacks)                # 1 - (float) j / stacks
+
+        if style == GLU_FILL:
+            if not tex:
+                start, finish = 1, stacks - 1
+                # Top cap (the j == 0 stack) as a fan around +z.
+                st2, z = sin1b[1], cos1b[1]
+                rim = _xyz(st2 * sin1a, st2 * cos1a, z)
+                order = slice(None, None, -1) if outside else slice(None)
+                nrm = None
+                if normals == GLU_SMOOTH:
+                    st3, ct3 = sin2b[1], cos2b[1]
+                    apex_n = np.array([[sin2a[0] * sin2b[0], cos2a[0] * sin2b[0], cos2b[0]]], np.float32)
+                    nrm = np.concatenate([apex_n, _xyz(sin2a * st3, cos2a * st3, ct3)[order]])
+                elif normals == GLU_FLAT:
+                    st3, ct3 = sin3b[1], cos3b[1]
+                    if outside:
+                        # i = slices .. 0, normal sin3a[i + 1] set before all but i == slices.
+                        face = _xyz(sin3a[1:] * st3, cos3a[1:] * st3, ct3)[::-1]     # i = slices-1 .. 0
+                        nrm = np.concatenate([_nan_rows(2), face])
+                    else:
+                        nrm = np.concatenate([_nan_rows(1), _xyz(sin3a * st3, cos3a * st3, ct3)])
+                verts = np.concatenate([np.array([[0.0, 0.0, radius]], np.float32), rim[order]])
+                em.prim(Primitive.TRIANGLE_FAN, verts, nrm, None)
+                # Bottom cap (the j == stacks - 1 stack) as a fan around -z.
+                st2, z = sin1b[stacks - 1], cos1b[stacks - 1]
+                rim = _xyz(st2 * sin1a, st2 * cos1a, z)
+                order = slice(None) if outside else slice(None, None, -1)
+                nrm = None
+                if normals == GLU_SMOOTH:
+                    st3, ct3 = sin2b[stacks - 1], cos2b[stacks - 1]
+                    # quad.c indexes the slice cache with ``stacks`` here (see module notes).
+                    sa = sin2a[stacks] if stacks <= slices else f32(0.0)
+                    ca = cos2a[stacks] if stacks <= slices else f32(0.0)
+                    apex_n = np.array([[sa * sin2b[stacks], ca * sin2b[stacks], cos2b[stacks]]], np.float32)
+                    nrm = np.concatenate([apex_n, _xyz(sin2a * st3, cos2a * st3, ct3)[order]])
+                elif normals == GLU_FLAT:
+                    st3, ct3 = sin3b[stacks], cos3b[stacks]
+                    if outside:
+                        nrm = np.concatenate([_nan_rows(1), _xyz(sin3a * st3, cos3a * st3, ct3)])
+                    else:
+                        face = _xyz(sin3a[1:] * st3, cos3a[1:] * st3, ct3)[::-1]
+                        nrm = np.concatenate([_nan_rows(2), face])
+                verts = np.concatenate([np.array([[0.0, 0.0, -radius]], np.float32), rim[order]])
+                em.prim(Primitive.TRIANGLE_FAN, verts, nrm, None)
             else:
-                verts, t = _interleave(low, high), _interleave(t_low, t_high)
+                start, finish = 0, stacks
+            for jj in range(start, finish):
+                z_low, z_high = cos1b[jj], cos1b[jj + 1]
+                st1, st2 = sin1b[jj], sin1b[jj + 1]
+                low = _xyz(st1 * sin1a, st1 * cos1a, z_low)
+                high = _xyz(st2 * sin1a, st2 * cos1a, z_high)
+                t_low, t_high = _st(s_tex, t_tex(jj)), _st(s_tex, t_tex(jj + 1))
+                if outside:
+                    verts, t = _interleave(high, low), _interleave(t_high, t_low)
+                else:
+                    verts, t = _interleave(low, high), _interleave(t_low, t_high)
+                nrm = None
+                if normals == GLU_SMOOTH:
+                    a, b = (jj + 1, jj) if outside else (jj, jj + 1)
+                    nrm = _interleave(_xyz(sin2a * sin2b[a], cos2a * sin2b[a], cos2b[a]),
+                                      _xyz(sin2a * sin2b[b], cos2a * sin2b[b], cos2b[b]))
+                elif normals == GLU_FLAT:
+                    st4, ct4 = sin3b[jj + 1], cos3b[jj + 1]
+                    nrm = _interleave(_nan_rows(slices + 1), _xyz(sin3a * st4, cos3a * st4, ct4))
+                em.prim(Primitive.QUAD_STRIP, verts, nrm, t if tex else None)
+        elif style == GLU_POINT:
+            sa, ca = sin1a[:slices][None, :], cos1a[:slices][None, :]
+            verts = _xyz((sin1b[:, None] * sa).reshape(-1), (sin1b[:, None] * ca).reshape(-1),
+                         np.repeat(cos1b, slices))
             nrm = None
-            if normals == GLU_SMOOTH:
-                a, b = (jj + 1, jj) if outside else (jj, jj + 1)
-                nrm = _interleave(_xyz(sin2a * sin2b[a], cos2a * sin2b[a], cos2b[a]),
-                                  _xyz(sin2a * sin2b[b], cos2a * sin2b[b], cos2b[b]))
-            elif normals == GLU_FLAT:
-                st4, ct4 = sin3b[jj + 1], cos3b[jj + 1]
-                nrm = _interleave(_nan_rows(slices + 1), _xyz(sin3a * st4, cos3a * st4, ct4))
-            em.prim(Primitive.QUAD_STRIP, verts, nrm, t if tex else None)
-    elif style == GLU_POINT:
-        sa, ca = sin1a[:slices][None, :], cos1a[:slices][None, :]
-        verts = _xyz((sin1b[:, None] * sa).reshape(-1), (sin1b[:, None] * ca).reshape(-1),
-                     np.repeat(cos1b, slices))
-        nrm = None
-        if normals != GLU_NONE:
-            nrm = _xyz((sin2b[:, None] * sin2a[:slices][None, :]).reshape(-1),
-                       (sin2b[:, None] * cos2a[:slices][None, :]).reshape(-1), np.repeat(cos2b, slices))
-            # quad.c multiplies sinCache2a[i] * sintemp2: same product, same rounding.
-        t = _st(np.tile(s_tex[:slices], stacks + 1), np.repeat(t_tex(j), slices)) if tex else None
-        em.prim(Primitive.POINTS, verts, nrm, t)
-    elif style in (GLU_LINE, GLU_SILHOUETTE):
-        for jj in range(1, stacks):
-            st1, ct1 = sin1b[jj], cos1b[jj]
-            verts = _xyz(st1 * sin1a, st1 * cos1a, ct1)
-            nrm = None
-            if normals == GLU_FLAT:
-                nrm = _xyz(sin3a * sin2b[jj], cos3a * sin2b[jj], cos2b[jj])
-            elif normals == GLU_SMOOTH:
-                nrm = _xyz(sin2a * sin2b[jj], cos2a * sin2b[jj], cos2b[jj])
-            t = _st(s_tex, t_tex(jj)) if tex else None
-            em.prim(Primitive.LINE_STRIP, verts, nrm, t)
-        t_col = t_tex(j)
-        for ii in range(slices):
-            verts = _xyz(sin1a[ii] * sin1b, cos1a[ii] * sin1b, cos1b)
-            nrm = None
-            if normals == GLU_FLAT:
-                nrm = _xyz(sin2a[ii] * sin3b, cos2a[ii] * sin3b, cos3b)
-            elif normals == GLU_SMOOTH:
-                nrm = _xyz(sin2a[ii] * sin2b, cos2a[ii] * sin2b, cos2b)
-            t = _st(s_tex[ii], t_col) if tex else None
-            em.prim(Primitive.LINE_STRIP, verts, nrm, t)
-    em.finish()
+            if normals != GLU_NONE:
+                nrm = _xyz((sin2b[:, None] * sin2a[:slices][None, :]).reshape(-1),
+                           (sin2b[:, None] * cos2a[:slices][None, :]).reshape(-1), np.repeat(cos2b, slices))
+                # quad.c multiplies sinCache2a[i] * sintemp2: same product, same rounding.
+            t = _st(np.tile(s_tex[:slices], stacks + 1), np.repeat(t_tex(j), slices)) if tex else None
+            em.prim(Primitive.POINTS, verts, nrm, t)
+        elif style in (GLU_LINE, GLU_SILHOUETTE):
+            for jj in range(1, stacks):
+                st1, ct1 = sin1b[jj], cos1b[jj]
+                verts = _xyz(st1 * sin1a, st1 * cos1a, ct1)
+                nrm = None
+                if normals == GLU_FLAT:
+                    nrm = _xyz(sin3a * sin2b[jj], cos3a * sin2b[jj], cos2b[jj])
+                elif normals == GLU_SMOOTH:
+                    nrm = _xyz(sin2a * sin2b[jj], cos2a * sin2b[jj], cos2b[jj])
+                t = _st(s_tex, t_tex(jj)) if tex else None
+                em.prim(Primitive.LINE_STRIP, verts, nrm, t)
+            t_col = t_tex(j)
+            for ii in range(slices):
+                verts = _xyz(sin1a[ii] * sin1b, cos1a[ii] * sin1b, cos1b)
+                nrm = None
+                if normals == GLU_FLAT:
+                    nrm = _xyz(sin2a[ii] * sin3b, cos2a[ii] * sin3b, cos3b)
+                elif normals == GLU_SMOOTH:
+                    nrm = _xyz(sin2a[ii] * sin2b, cos2a[ii] * sin2b, cos2b)
+                t = _st(s_tex[ii], t_col) if tex else None
+                em.prim(Primitive.LINE_STRIP, verts, nrm, t)
+
+    _draw_tessellation("gluSphere", quad, (radius, slices, stacks), build)
 
 
 __all__ = [

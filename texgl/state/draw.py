@@ -12,7 +12,7 @@ from .. import config
 from ..pipeline import draw as pipeline_draw
 from ..pipeline.fragment_ops import BlendParams, FragmentOpsParams, StencilParams
 from ..pipeline.modes import Face, Primitive
-from . import limits
+from . import limits, versioned
 from .gl_state import pad_records
 from ..pipeline.vertex import VertexRecord
 
@@ -131,15 +131,20 @@ def draw_params(ctx) -> pipeline_draw.DrawParams:
     fresh build.
     """
     st = ctx.state
-    key = _state_key(ctx)
+    st.lighting.sync_color_material()
+    # While no versioned state changed anywhere (versioned.epoch), the key
+    # cannot have moved: skip building it.
+    quick = (versioned.epoch(), ctx.framebuffer, config.GL1_LAMBDA_SWITCH)
     cached = st.__dict__.get("_draw_cache")
-    if cached is None or cached[0] != key:
-        params = _build_params(ctx)
-        st._draw_cache = (key, params)
-    else:
-        params = cached[1]
-        if config.CHECK_DERIVED_STATE:
-            pipeline_draw.check_same_state(params, _build_params(ctx), ctx.framebuffer)
+    reused = cached is not None and cached[0] == quick
+    if not reused:
+        key = _state_key(ctx)
+        reused = cached is not None and cached[1] == key
+        params = cached[2] if reused else _build_params(ctx)
+        st._draw_cache = (quick, key, params)
+    params = st._draw_cache[2]
+    if reused and config.CHECK_DERIVED_STATE:
+        pipeline_draw.check_same_state(params, _build_params(ctx), ctx.framebuffer)
     tr = st.transform
     params.modelview = tr.modelview.top
     params.projection = tr.projection.top
@@ -158,33 +163,49 @@ def draw_segments(ctx, segments) -> None:
 
     Exactly as drawing each in turn (primitive order is kept), but runs of
     segments of the same kind (points, lines, triangles) go down the
-    pipeline together: a quadric's 128 quad strips cost one pass.
+    pipeline together: an evaluator mesh's strips cost one pass.
     """
-    run, kind = [], None
+    segments = [seg for seg in segments if seg[1].shape[0]]
+    if not segments:
+        return
+    runs, positions, records = segment_runs(segments)
+    draw_runs(ctx, runs, positions, records)
 
-    def flush():
-        if not run:
-            return
-        counts = np.array([seg[1].shape[0] for seg in run], np.int64)
-        starts = np.zeros(len(run) + 1, np.int64)
+
+def segment_runs(segments) -> tuple:
+    """``(runs, positions, records)``: the segments' vertices concatenated, and
+    ``runs`` a list of ``(kind, modes, starts, rows)``, one per stretch of
+    segments of one kind (points, lines, triangles); ``starts`` count from the
+    run's first row, ``rows`` is the run's slice of the arrays."""
+    runs, first = [], 0
+    i = 0
+    while i < len(segments):
+        kind = _KIND.get(segments[i][0], 2)
+        j = i
+        while j < len(segments) and _KIND.get(segments[j][0], 2) == kind:
+            j += 1
+        counts = np.array([seg[1].shape[0] for seg in segments[i:j]], np.int64)
+        starts = np.zeros(j - i + 1, np.int64)
         np.cumsum(counts, out=starts[1:])
-        modes = np.array([int(seg[0]) for seg in run], np.int64)
-        positions = np.concatenate([seg[1] for seg in run])
-        records = np.concatenate([seg[2] for seg in run])
-        pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts,
-                                 np.ascontiguousarray(positions, np.float64),
-                                 np.ascontiguousarray(records, np.float32), draw_params(ctx))
-        run.clear()
+        modes = np.array([int(seg[0]) for seg in segments[i:j]], np.int64)
+        runs.append((kind, modes, starts, slice(first, first + int(starts[-1]))))
+        first += int(starts[-1])
+        i = j
+    width = max(seg[2].shape[1] for seg in segments)
+    positions = np.concatenate([seg[1] for seg in segments]).astype(np.float64, copy=False)
+    records = np.concatenate([pad_records(np.asarray(seg[2], np.float32), width)
+                              for seg in segments])
+    return runs, positions, records
 
-    for mode, positions, records in segments:
-        if positions.shape[0] == 0:
-            continue
-        k = _KIND.get(Primitive(mode), 2)
-        if k != kind:
-            flush()
-            kind = k
-        run.append((mode, positions, records))
-    flush()
+
+def draw_runs(ctx, runs, positions: np.ndarray, records: np.ndarray) -> None:
+    """Draw :func:`segment_runs`' runs over ``positions`` float64 (n, 4) and
+    ``records`` float32 (n, w), in order."""
+    for kind, modes, starts, rows in runs:
+        params = draw_params(ctx)
+        pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts,
+                                 np.ascontiguousarray(positions[rows], np.float64),
+                                 _wide_enough(records[rows], params), params)
 
 
 def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
@@ -193,11 +214,25 @@ def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
     n = positions.shape[0]
     if n == 0:
         return
-    mode = Primitive(mode)
     params = draw_params(ctx)
-    pipeline_draw.draw_batch(ctx.framebuffer, _KIND.get(mode, 2), np.array([int(mode)], np.int64),
-                             np.array([0, n], np.int64), np.ascontiguousarray(positions, np.float64),
+    modes, starts = _one_segment(int(mode), n)
+    pipeline_draw.draw_batch(ctx.framebuffer, _KIND.get(mode, 2), modes, starts,
+                             np.ascontiguousarray(positions, np.float64),
                              _wide_enough(records, params), params)
+
+
+_SEGMENTS: dict = {}
+
+
+def _one_segment(mode: int, n: int) -> tuple:
+    """The (modes, starts) arrays of a one-segment batch, shared between draws (the
+    pipeline only reads them; not flagged read-only, which Numba would type apart): most draws of a program repeat a few sizes."""
+    got = _SEGMENTS.get((mode, n))
+    if got is None:
+        if len(_SEGMENTS) > 1024:
+            _SEGMENTS.clear()
+        got = _SEGMENTS[(mode, n)] = (np.array([mode], np.int64), np.array([0, n], np.int64))
+    return got
 
 
 def _wide_enough(records: np.ndarray, params) -> np.ndarray:

@@ -46,6 +46,7 @@ class TransformState(Versioned):
 
 
 _DEFAULT_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
+_DEFAULT_UPPER_UNITS = [_DEFAULT_TEXCOORD] * (limits.MAX_TEXTURE_UNITS - 1)
 
 
 class CurrentState:
@@ -60,34 +61,31 @@ class CurrentState:
         self.edge_flag = True
         self._record = None
 
-    # The per-vertex attribute record glVertex snapshots; rebuilt only after
-    # an attribute changed (writers set ``_record = None``, or call changed()).
-    def record(self) -> tuple:
-        """The current attributes in VertexRecord layout (VertexRecord.WIDTH floats)."""
+    # The per-vertex attribute record glVertex snapshots, rebuilt only after an
+    # attribute changed (writers set ``_record = None``, or call changed()).  It
+    # is cut after the last texture unit whose coordinates are not the default
+    # (0, 0, 0, 1): most programs texture with unit 0 only, and draws pad the
+    # other units back (gl_state.pad_records).
+    def short_record(self) -> tuple:
+        """The current attributes in VertexRecord layout, up to the last texture unit
+        in use (at least unit 0)."""
         rec = self._record
         if rec is None:
             t = self.texcoords
-            rec = (*self.color, *self.secondary_color, *self.normal, self.fog_coord,
-                   *t[0], *t[1], *t[2], *t[3], *t[4], *t[5], *t[6], *t[7])
+            if t[1:] == _DEFAULT_UPPER_UNITS:
+                rec = (*self.color, *self.secondary_color, *self.normal, self.fog_coord,
+                       *t[0])
+            else:
+                units = max(u for u in range(len(t)) if u == 0 or tuple(t[u]) != _DEFAULT_TEXCOORD)
+                rec = (*self.color, *self.secondary_color, *self.normal, self.fog_coord,
+                       *[c for u in range(units + 1) for c in t[u]])
             self._record = rec
         return rec
 
-    def short_record(self) -> tuple:
-        """:meth:`record` cut after the last texture unit whose coordinates are not
-        the default (0, 0, 0, 1): what glVertex stores (draws pad the rest back)."""
-        rec = self._record
-        if rec is None:
-            rec = self.record()
-        short = self.__dict__.get("_short")
-        if short is None or short[0] is not rec:
-            t = self.texcoords
-            units = 1
-            for u in range(len(t) - 1, 0, -1):
-                if tuple(t[u]) != _DEFAULT_TEXCOORD:
-                    units = u + 1
-                    break
-            short = self._short = (rec, rec[:VertexRecord.TEX0 + 4 * units])
-        return short[1]
+    def record(self) -> tuple:
+        """The current attributes in VertexRecord layout (VertexRecord.WIDTH floats)."""
+        rec = self.short_record()
+        return rec + _DEFAULT_TEXCOORD * ((VertexRecord.WIDTH - len(rec)) // 4)
 
     def changed(self) -> None:
         self._record = None
@@ -284,9 +282,10 @@ class ImmediateBatch:
         return len(self.positions) // 4
 
     def arrays(self):
-        """(positions float64 (n, 4), records float32 (n, width)), copies."""
-        pos = np.frombuffer(self.positions, np.float64).reshape(-1, 4).copy()
-        rec = np.frombuffer(self.records, np.float32).reshape(-1, self.width).copy()
+        """(positions float64 (n, 4), records float32 (n, width)): views of the batch's
+        buffers, which can no longer grow while the views exist (glEnd drops the batch)."""
+        pos = np.frombuffer(self.positions, np.float64).reshape(-1, 4)
+        rec = np.frombuffer(self.records, np.float32).reshape(-1, self.width)
         return pos, rec
 
 

@@ -31,7 +31,7 @@ from ..pipeline.texture_format import TexFormat
 from ..pipeline.texture_sample import SamplerParams, pack_levels
 from . import limits
 from .matrix_stack import MatrixStack
-from .versioned import Versioned
+from .versioned import Versioned, count_change
 
 __all__ = ["TextureImage", "TextureObject", "TextureUnit", "TextureState", "UnitSetup",
            "CUBE_FACES", "MIPMAP_FILTERS"]
@@ -133,6 +133,7 @@ class TextureObject:
     def touch(self) -> None:
         """Record a change: cached derived state is rebuilt at the next draw."""
         self.version += 1
+        count_change()
 
     def set_param(self, name: str, value) -> None:
         """Set a parameter attribute; a no-op when the value is unchanged."""

@@ -18,9 +18,24 @@ import copy
 
 import numpy as np
 
-__all__ = ["Versioned"]
+__all__ = ["Versioned", "epoch", "count_change"]
 
 _MISSING = object()
+
+#: Counts every change to any versioned state (and texture object) of any
+#: context: while it stands still, no version a draw's cache key holds can
+#: have moved, so the draw path need not rebuild the key (texgl.state.draw).
+_EPOCH = [0]
+
+
+def epoch() -> int:
+    """The number of versioned changes made so far, in every context."""
+    return _EPOCH[0]
+
+
+def count_change() -> None:
+    """Count a change made outside a :class:`Versioned` object (a texture object's image)."""
+    _EPOCH[0] += 1
 
 
 def _same(old, new) -> bool:
@@ -165,6 +180,7 @@ class Versioned:
         """Count a change."""
         d = self.__dict__
         d["version"] = d.get("version", 0) + 1
+        _EPOCH[0] += 1
 
     def __setattr__(self, name, value):
         d = self.__dict__
