@@ -5,8 +5,14 @@
     texgl list [--tag TAG]            scene names (with size, tags, description)
     texgl render SCENE -o out.png     render one registry scene on texgl
     texgl gallery OUT/ [SCENE ...]    PNGs + index.html of the gallery scenes
+              [--scheduler ADDR | --workers N]   ... rendered on a Dask cluster
     texgl run prog.py [args ...]      run a legacy PyOpenGL program on texgl
     texgl cache --info | --clear      show or empty texgl's cache directory
+    texgl batch sweep FILE.py:FUNC --grid SPEC --size WxH --out DIR
+    texgl batch programs PROG.py ... --frames N --out DIR
+
+``texgl batch`` and the cluster options of ``texgl gallery`` need the
+``batch`` extra (Dask); everything else runs without it.
 
 ``texgl run`` redirects ``import OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU`` and
 ``OpenGL.GLUT`` to texgl's modules with a meta-path finder, then runs the file
@@ -192,9 +198,29 @@ def _cmd_render(args) -> int:
     return 0
 
 
+_NEEDS_BATCH = "needs the batch extra: pip install 'texgl[batch]'"
+
+
+def _batch_cli(command: str):
+    """texgl.batch.cli, or None after a one-line message when Dask is missing."""
+    try:
+        from .batch import cli
+    except ImportError as e:
+        print(f"texgl {command}: {_NEEDS_BATCH} ({e})", file=sys.stderr)
+        return None
+    return cli
+
+
 def _cmd_gallery(args) -> int:
+    if args.scheduler or args.workers is not None:
+        cli = _batch_cli("gallery")
+        return 2 if cli is None else cli.cmd_gallery(args)
     from .gallery import build_gallery
-    index, failed = build_gallery(args.out_dir, names=args.scenes or None)
+    try:
+        index, failed = build_gallery(args.out_dir, names=args.scenes or None)
+    except ValueError as e:
+        print(f"texgl gallery: {str(e).removeprefix('build_gallery: ')}", file=sys.stderr)
+        return 2
     print(index)
     if failed:
         print(f"texgl gallery: {failed} scene(s) failed to render (see {index})", file=sys.stderr)
@@ -221,6 +247,24 @@ def _cmd_run(args) -> int:
             print(code, file=sys.stderr)
             return 1
     return 0
+
+
+def _cmd_batch_sweep(args) -> int:
+    cli = _batch_cli("batch sweep")
+    return 2 if cli is None else cli.cmd_sweep(args)
+
+
+def _cmd_batch_programs(args) -> int:
+    cli = _batch_cli("batch programs")
+    return 2 if cli is None else cli.cmd_programs(args)
+
+
+def _add_cluster_options(p) -> None:
+    g = p.add_argument_group("cluster (default: a local cluster, one worker per core)")
+    g.add_argument("--scheduler", metavar="ADDR",
+                   help="address of a running Dask scheduler, e.g. tcp://host:8786")
+    g.add_argument("--workers", type=int, metavar="N",
+                   help="worker processes of the local cluster (default: one per core)")
 
 
 def _human(n: int) -> str:
@@ -263,11 +307,50 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("gallery", help="render the gallery (PNGs + index.html)")
     p.add_argument("out_dir")
     p.add_argument("scenes", nargs="*", help="scene names (default: all gallery scenes)")
+    g = p.add_argument_group("render on a Dask cluster (needs texgl[batch]; default: in this process)")
+    g.add_argument("--scheduler", metavar="ADDR",
+                   help="address of a running Dask scheduler, e.g. tcp://host:8786")
+    g.add_argument("--workers", type=int, metavar="N", help="start a local cluster of N workers")
     p.set_defaults(func=_cmd_gallery)
     p = sub.add_parser("run", help="run a PyOpenGL program on texgl")
     p.add_argument("program")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_run)
+    p = sub.add_parser("batch", help="render many frames or programs on a Dask cluster "
+                       "(needs texgl[batch])")
+    bsub = p.add_subparsers(dest="batch_command", required=True)
+    p = bsub.add_parser("sweep", help="render FILE.py:FUNC at every point of a parameter grid",
+                        description="Render FUNC(**point) for every point of the grid, one "
+                        "Dask task per point, into DIR (PNGs + manifest.json) or a Zarr array. "
+                        "A re-run with the same DIR skips the points already there.")
+    p.add_argument("function", metavar="FILE.py:FUNC",
+                   help="a function drawing with texgl.GL/GLU/GLUT calls into the current context")
+    p.add_argument("--grid", required=True, metavar="SPEC",
+                   help="'angle=0:360:15,filter=nearest,linear' (start:stop:step, stop excluded; "
+                        "the Cartesian product) or @points.json (an object of lists or a list "
+                        "of objects)")
+    p.add_argument("--size", default="256x256", metavar="WxH", help="frame size (default 256x256)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder or .zarr path")
+    p.add_argument("--format", choices=("png", "zarr"),
+                   help="png (default) or zarr (default for a path ending in .zarr)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    _add_cluster_options(p)
+    p.set_defaults(func=_cmd_batch_sweep)
+    p = bsub.add_parser("programs", help="run GLUT programs headless, one task each",
+                        description="Run each program as `texgl run` does, in its own process "
+                        "with a timeout; save its windows, exit status and stderr to DIR "
+                        "(programs.json lists them).")
+    p.add_argument("programs", nargs="+", metavar="PROG.py")
+    p.add_argument("--frames", type=int, default=1, metavar="N",
+                   help="frames of glutMainLoop before the windows are saved (default 1)")
+    p.add_argument("--keys", metavar="SPEC",
+                   help="key presses to feed the programs (not supported by this texgl yet)")
+    p.add_argument("--timeout", type=float, default=60.0, metavar="S",
+                   help="seconds before a program is killed (default 60)")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    _add_cluster_options(p)
+    p.set_defaults(func=_cmd_batch_programs)
     p = sub.add_parser("cache", help="show (--info, the default) or empty (--clear) texgl's cache")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--info", action="store_true", help="where the cache is and what it holds")

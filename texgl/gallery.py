@@ -42,7 +42,8 @@ def _helpers_source(module) -> str:
     return "\n".join(parts)
 
 
-def build_gallery(out_dir, names=None, scale: int = 3) -> tuple[Path, int]:
+def build_gallery(out_dir, names=None, scale: int = 3, client=None, workers=None,
+                  progress=None) -> tuple[Path, int]:
     """Render gallery scenes on texgl and write ``<name>.png`` plus ``index.html``.
 
     Parameters
@@ -53,6 +54,14 @@ def build_gallery(out_dir, names=None, scale: int = 3) -> tuple[Path, int]:
         Scene names; default every scene registered with ``gallery=True``.
     scale : int
         Display magnification in the HTML (the PNGs are at native size).
+    client : str or distributed.Client, optional
+        Render the scenes on a Dask cluster (a scheduler address or a
+        Client; needs ``texgl[batch]``), one task per scene, instead of
+        one after the other in this process.  The page is the same.
+    workers : int, optional
+        Render on a local Dask cluster of this many worker processes.
+    progress : bool or callable, optional
+        With a cluster: a progress bar (True) or ``progress(done, total)``.
 
     Returns
     -------
@@ -70,7 +79,15 @@ def build_gallery(out_dir, names=None, scale: int = 3) -> tuple[Path, int]:
     if names is None:
         selected = [s for s in REGISTRY.values() if s.gallery]
     else:
+        unknown = [n for n in names if n not in REGISTRY]
+        if unknown:
+            raise ValueError(f"build_gallery: unknown scene {unknown[0]!r} (texgl list names them)")
         selected = [REGISTRY[n] for n in names]
+    rendered = None
+    if client is not None or workers is not None:
+        from .batch.gallery import render_scenes
+        rendered = render_scenes(out, [sc.name for sc in selected], client=client,
+                                 workers=workers, progress=progress)
     by_module: dict[str, list] = {}
     for sc in selected:
         by_module.setdefault(sc.module, []).append(sc)
@@ -87,15 +104,24 @@ def build_gallery(out_dir, names=None, scale: int = 3) -> tuple[Path, int]:
         body.append(f'<h2 id="{m}">{m}</h2><p>{doc}</p>')
         for sc in by_module[m]:
             t0 = time.perf_counter()
-            try:
-                img = np.asarray(render_texgl(sc), np.uint8)
-                Image.fromarray(img, "RGBA").save(out / f"{sc.name}.png")
+            error = None
+            if rendered is not None:            # already rendered (and saved) on the cluster
+                rec = rendered[sc.name]
+                error = None if rec["ok"] else rec["error"]
+                ms = rec["ms"]
+            else:
+                try:
+                    img = np.asarray(render_texgl(sc), np.uint8)
+                    Image.fromarray(img, "RGBA").save(out / f"{sc.name}.png")
+                except Exception:
+                    error = traceback.format_exc()
+                ms = 1000 * (time.perf_counter() - t0)
+            if error is None:
                 fig = (f'<img src="{sc.name}.png" width="{sc.width * scale}" '
                        f'height="{sc.height * scale}" alt="{sc.name}">')
-            except Exception:
+            else:
                 failures += 1
-                fig = f'<div class="error">texgl raised:\n{html.escape(traceback.format_exc())}</div>'
-            ms = 1000 * (time.perf_counter() - t0)
+                fig = f'<div class="error">texgl raised:\n{html.escape(error)}</div>'
             src = html.escape(inspect.getsource(sc.func))
             body.append(
                 f'<div class="scene" id="{sc.name}"><div>{fig}</div><div>'
