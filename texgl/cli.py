@@ -204,7 +204,7 @@ _NEEDS_BATCH = "needs the batch extra: pip install 'texgl[batch]'"
 def _batch_cli(command: str):
     """texgl.batch.cli, or None after a one-line message when Dask is missing."""
     try:
-        from .batch import cli
+        from .batch import cli, cluster  # noqa: F401 - cluster imports Dask
     except ImportError as e:
         print(f"texgl {command}: {_NEEDS_BATCH} ({e})", file=sys.stderr)
         return None

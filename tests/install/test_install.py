@@ -108,12 +108,12 @@ def venv(tmp_path_factory):
 
 
 def test_readme_commands_in_both_orders(venv):
-    # README order: pip install . && texgl gallery ..., then pip install -e ".[test]".
+    # README order: pip install . && texgl gallery ..., then pip install -e ".[test,batch]".
     venv.pip_install(".")
     _run([venv.texgl, "gallery", str(venv.root / "gallery1"), "scissor_clear_draw"], venv.work)
     assert (venv.root / "gallery1" / "index.html").exists()
     assert venv.stray_caches() == [], "the gallery wrote Numba caches into site-packages"
-    venv.pip_install("-e", ".[test]")
+    venv.pip_install("-e", ".[test,batch]")
     leftovers = [p for p in (venv.site / "texgl").rglob("*")] if (venv.site / "texgl").exists() else []
     assert leftovers == [], f"pip install -e left files of the regular install: {leftovers[:5]}"
     venv.check_import_and_render(venv.src)

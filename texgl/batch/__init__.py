@@ -42,14 +42,32 @@ hence the guard)::
                                     output="spin/")          # spin/manifest.json
 """
 
-from .cluster import connect, local_cluster
-from .gallery import render_gallery
-from .grid import GridError, expand_grid, parse_grid, parse_size
-from .programs import ProgramResult, ProgramsReport, run_programs
-from .sweep import BatchError, SweepReport, render_sweep
-from .tasks import FileFunction, image_checksum, load_function, render_point, warm_up
+import importlib
 
-__all__ = ["render_sweep", "run_programs", "render_gallery", "render_point", "connect",
-           "local_cluster", "load_function", "FileFunction", "expand_grid", "parse_grid",
-           "parse_size", "image_checksum", "warm_up", "GridError", "BatchError", "SweepReport",
-           "ProgramResult", "ProgramsReport"]
+# Names -> submodule.  Loaded on first use (PEP 562), so ``import texgl.batch``
+# and its Dask-free parts (grid, tasks, output) work without the extra; the
+# first Dask-backed name imports Dask.
+_EXPORTS = {
+    "render_sweep": "sweep", "SweepReport": "sweep", "BatchError": "sweep",
+    "run_programs": "programs", "ProgramResult": "programs", "ProgramsReport": "programs",
+    "render_gallery": "gallery",
+    "connect": "cluster", "local_cluster": "cluster",
+    "render_point": "tasks", "load_function": "tasks", "FileFunction": "tasks",
+    "image_checksum": "tasks", "warm_up": "tasks",
+    "expand_grid": "grid", "parse_grid": "grid", "parse_size": "grid", "GridError": "grid",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'texgl.batch' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_EXPORTS))

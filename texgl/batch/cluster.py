@@ -26,7 +26,7 @@ import sys
 import uuid
 
 try:
-    from distributed import Client, LocalCluster, WorkerPlugin, as_completed
+    from distributed import Client, WorkerPlugin, as_completed
 except ImportError as e:                     # pragma: no cover - exercised without the extra
     raise ImportError("texgl.batch needs Dask: pip install 'texgl[batch]' "
                       f"(dask[distributed], zarr, tqdm) ({e})") from None
@@ -54,7 +54,7 @@ def _worker_env() -> dict:
 
 
 def local_cluster(workers: int | None = None, memory_limit="auto") -> Client:
-    """Start a LocalCluster (127.0.0.1, no dashboard) and return a Client to it.
+    """Start a LocalCluster on 127.0.0.1 and return a Client to it.
 
     Parameters
     ----------
@@ -67,24 +67,17 @@ def local_cluster(workers: int | None = None, memory_limit="auto") -> Client:
     Returns
     -------
     distributed.Client
-        ``client.close()`` also closes the cluster it started.
+        ``client.close()`` also closes the cluster.
     """
     n = default_workers() if workers is None else workers
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ValueError(f"texgl.batch: workers must be a positive integer, got {workers!r}")
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None, silence_logs=logging.ERROR,
-                           memory_limit=memory_limit, env=_worker_env())
-    client = Client(cluster, set_as_default=False)
-    client._texgl_owns_cluster = cluster
-    return client
-
-
-def _close(client: Client) -> None:
-    cluster = getattr(client, "_texgl_owns_cluster", None)
-    client.close()
-    if cluster is not None:
-        cluster.close()
+    # A Client given cluster keywords starts the LocalCluster itself and
+    # closes it with client.close().  Everything listens on 127.0.0.1 only; the
+    # scheduler's HTTP endpoint (there even without a dashboard) on a free port.
+    return Client(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                  dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR,
+                  memory_limit=memory_limit, env=_worker_env(), set_as_default=False)
 
 
 @contextlib.contextmanager
@@ -105,7 +98,7 @@ def connect(client=None, workers: int | None = None):
             prepare(c)
             yield c
         finally:
-            _close(c)
+            c.close()
     elif isinstance(client, str):
         if workers is not None:
             raise ValueError("texgl.batch: workers applies to the local cluster only, "
