@@ -191,7 +191,10 @@ def test_rerun_skips_points_already_there(client, tmp_path):
     bad = good.copy()
     bad[0, 0] ^= 0xFF                                                  # corrupted, same metadata
     _, text = batch_output.decode_png(out / "00004.png")
-    (out / "00004.png").write_bytes(batch.tasks.encode_png(bad, text))
+    # Replaced by a self-consistent file (its own checksum matches its pixels):
+    # only the manifest's checksum tells.
+    (out / "00004.png").write_bytes(batch.tasks.encode_png(
+        bad, dict(text, **{"texgl:checksum": batch.image_checksum(bad)})))
     (out / ".texgl-tmp-leftover.part").write_bytes(b"half a file")     # a killed client's
     seen = []
 
@@ -208,6 +211,13 @@ def test_rerun_skips_points_already_there(client, tmp_path):
     assert not list(out.glob(".texgl-tmp-*"))
     manifest = json.loads((out / "manifest.json").read_text())
     assert all(e["status"] == "done" for e in manifest["points"])
+    # A client killed mid-run leaves no manifest: the files' own checksums decide
+    # (here the pixels changed under the file's checksum).
+    (out / "manifest.json").unlink()
+    (out / "00004.png").write_bytes(batch.tasks.encode_png(bad, text))
+    rep = batch.render_sweep(func, GRID, size=SIZE, client=client, output=out)
+    assert (rep.rendered, rep.skipped) == (1, 5)
+    assert np.array_equal(read_png(out / "00004.png"), good)
     # A changed grid re-renders exactly the points whose parameters changed.
     grid2 = {"angle": [0, 35, 81], "filter": ["nearest", "linear"]}
     rep = batch.render_sweep(func, grid2, size=SIZE, client=client, output=out)
@@ -322,9 +332,15 @@ def test_run_programs_crash_and_hang_reported_others_go_on(client, programs, tmp
     assert "bob forgot" in (out / "bob_main.stderr.txt").read_text()
 
 
-def test_run_programs_keys_not_supported(programs):
+def test_run_programs_keys_not_supported(programs, tmp_path, capsys):
     with pytest.raises(NotImplementedError, match="keys"):
         batch.run_programs([programs / "hang.py"], keys="a,b", output=None)
+    rc = cli.main(["batch", "programs", str(programs / "hang.py"), "--keys", "a",
+                   "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and "keys" in err and "\n" not in err
+    rc = cli.main(["batch", "programs", str(tmp_path / "missing.py"), "--out", str(tmp_path / "o")])
+    assert rc == 2 and "no such program" in capsys.readouterr().err
 
 
 # --- the command line, through the scheduler address -----------------------------------------

@@ -121,8 +121,9 @@ def cmd_gallery(args) -> int:
     if n is None:
         from texgl.scenes import REGISTRY
         n = sum(1 for s in REGISTRY.values() if s.gallery)
-    print(f"texgl gallery: {n - failed} done, {failed} failed of {n} in {seconds:.1f} s "
-          f"({(n - failed) / seconds if seconds > 0 else 0:.1f} frames/s)", file=sys.stderr)
+    print(f"texgl gallery: {n - failed} done, {failed} failed of {n} in {seconds:.1f} s, "
+          f"cluster start-up included ({(n - failed) / seconds if seconds > 0 else 0:.1f} "
+          "frames/s)", file=sys.stderr)
     print(index)
     if failed:
         print(f"texgl gallery: {failed} scene(s) failed to render (see {index})", file=sys.stderr)

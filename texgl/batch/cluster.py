@@ -114,6 +114,9 @@ def connect(client=None, workers: int | None = None):
         finally:
             c.close()
     elif isinstance(client, Client):
+        if workers is not None:
+            raise ValueError("texgl.batch: workers applies to the local cluster only, "
+                             "not with a Client")
         prepare(client)
         yield client
     else:

@@ -155,6 +155,10 @@ def render_sweep(func, grid, size=(256, 256), client=None, output=None, *, forma
         Bad grid, size, function or output, before anything is submitted.
     """
     size = check_size(size)
+    if max_in_flight is not None and (isinstance(max_in_flight, bool) or
+                                      not isinstance(max_in_flight, int) or max_in_flight < 1):
+        raise ValueError(f"render_sweep: max_in_flight must be a positive integer, "
+                         f"got {max_in_flight!r}")
     points = expand_grid(grid)
     _check_func(func, points)
     _budget_check(size)

@@ -1,0 +1,161 @@
+"""Scaling of texgl.batch: a 256-point sweep at 256x256, serial and on 1 and 2 local workers.
+
+    python benchmarks/batch_scaling.py [--points 256] [--size 256] [--repeat 2]
+
+One run measures, in this order:
+
+* serial: :func:`texgl.batch.render_point` in a loop in this process (what
+  the batch results are compared with);
+* a local Dask cluster of 1, then 2 single-threaded worker processes:
+  ``render_sweep(..., output=None)`` (images gathered in grid order), and
+  with 2 workers also streamed to a folder of PNGs with a manifest.
+
+Each timing is the best of ``--repeat`` runs (the VM adds random delays that
+only ever add).  Cluster start-up and the workers' warm-up are timed
+separately and are not in the frames per second.  The overhead per task is
+(time on 1 worker - serial time) / points: scheduling, pickling the
+function, sending the image back.  It prints a Markdown table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from texgl.GL import (GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_DEPTH_TEST,  # noqa: E402
+                      GL_LIGHT0, GL_LIGHTING, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR, GL_MODELVIEW,
+                      GL_NEAREST, GL_PROJECTION, GL_QUADS, GL_RGB, GL_TEXTURE_2D,
+                      GL_TEXTURE_MAG_FILTER, GL_TEXTURE_MIN_FILTER, GL_UNSIGNED_BYTE, glBegin,
+                      glBindTexture, glClear, glClearColor, glColor3f, glDisable, glEnable, glEnd,
+                      glGenTextures, glLoadIdentity, glMatrixMode, glNormal3f, glRotatef,
+                      glTexCoord2f, glTexParameteri, glTranslatef, glVertex3f)
+from texgl.GLU import gluBuild2DMipmaps, gluPerspective  # noqa: E402
+from texgl.GLUT import glutSolidTeapot  # noqa: E402
+
+_TEX = np.zeros((64, 64, 3), np.uint8)
+_TEX[..., 0] = (np.indices((64, 64)).sum(0) // 8 % 2) * 200 + 40
+_TEX[..., 1] = np.linspace(0, 255, 64, dtype=np.uint8)[None, :]
+_TEX[..., 2] = 120
+
+
+def frame(angle, filter):
+    """A mipmapped textured floor seen in perspective, and a lit teapot turned by ``angle``."""
+    glClearColor(0.05, 0.05, 0.1, 1)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glMatrixMode(GL_PROJECTION)
+    gluPerspective(55, 1, 0.3, 30)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0, -0.6, -3)
+    glRotatef(angle, 0, 1, 0)
+    glEnable(GL_DEPTH_TEST)
+    glBindTexture(GL_TEXTURE_2D, glGenTextures(1))
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 64, 64, GL_RGB, GL_UNSIGNED_BYTE, _TEX)
+    minf, magf = ((GL_NEAREST, GL_NEAREST) if filter == "nearest"
+                  else (GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, minf)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, magf)
+    glEnable(GL_TEXTURE_2D)
+    glColor3f(1, 1, 1)
+    glNormal3f(0, 1, 0)
+    glBegin(GL_QUADS)
+    for s, t, x, z in ((0, 0, -6, -6), (8, 0, 6, -6), (8, 8, 6, 6), (0, 8, -6, 6)):
+        glTexCoord2f(s, t)
+        glVertex3f(x, -0.4, z)
+    glEnd()
+    glDisable(GL_TEXTURE_2D)
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glTranslatef(0, 0.2, 0)
+    glutSolidTeapot(0.6)
+
+
+def grid(points: int) -> dict:
+    return {"angle": [360 * k / (points // 2) for k in range(points // 2)],
+            "filter": ["nearest", "linear"]}
+
+
+def best(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--points", type=int, default=256)
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--repeat", type=int, default=2)
+    args = ap.parse_args(argv)
+
+    from texgl import batch
+
+    size = (args.size, args.size)
+    g = grid(args.points)
+    points = batch.expand_grid(g)
+    n = len(points)
+    rows = []
+
+    batch.render_point(frame, points[0], size)                        # warm this process
+    t_serial = best(lambda: [batch.render_point(frame, p, size) for p in points], args.repeat)
+    rows.append(("serial loop (render_point)", "-", "-", t_serial, None))
+    reference = [batch.render_point(frame, p, size) for p in points[:4]]
+
+    for workers in (1, 2):
+        t0 = time.perf_counter()
+        client = batch.local_cluster(workers)
+        from texgl.batch import cluster
+        cluster.prepare(client)
+        # this scene's kernels on every worker, outside the timings
+        batch.render_sweep(frame, points[:2 * workers], size=size, client=client)
+        startup = time.perf_counter() - t0
+        try:
+            images = []
+
+            def gathered():
+                images[:] = batch.render_sweep(frame, g, size=size, client=client)
+            t = best(gathered, args.repeat)
+            assert all(np.array_equal(a, b) for a, b in zip(images[:4], reference)), \
+                "batch images differ from the serial ones"
+            rows.append(("render_sweep, images returned", workers, startup, t, t_serial))
+            if workers == 2:
+                tmp = Path(tempfile.mkdtemp(prefix="texgl-bench-"))
+                try:
+                    def to_png():
+                        shutil.rmtree(tmp / "out", ignore_errors=True)
+                        batch.render_sweep(frame, g, size=size, client=client, output=tmp / "out")
+                    t = best(to_png, args.repeat)
+                    rows.append(("render_sweep, PNG folder + manifest", workers, startup, t, t_serial))
+                finally:
+                    shutil.rmtree(tmp, ignore_errors=True)
+        finally:
+            client.close()
+
+    t_one = next(r[3] for r in rows if r[1] == 1)
+    overhead_ms = 1000 * (t_one - t_serial) / n
+    print(f"\n{n}-point sweep at {size[0]}x{size[1]} ({os.cpu_count()} cores, best of "
+          f"{args.repeat}); overhead per task on 1 worker vs the serial loop: "
+          f"{overhead_ms:.1f} ms\n")
+    print("| run | workers | cluster start + warm-up s | sweep s | frames/s | speed-up vs serial |")
+    print("|---|---|---|---|---|---|")
+    for name, workers, startup, t, ref in rows:
+        st = f"{startup:.1f}" if isinstance(startup, float) else startup
+        sp = f"{ref / t:.2f}" if ref else "1.00"
+        print(f"| {name} | {workers} | {st} | {t:.2f} | {n / t:.1f} | {sp} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
