@@ -104,7 +104,7 @@ def connect(client=None, workers: int | None = None):
             raise ValueError("texgl.batch: workers applies to the local cluster only, "
                              "not with a scheduler address")
         try:
-            c = Client(client, timeout="20s", set_as_default=False)
+            c = Client(client, timeout="10s", set_as_default=False)
         except (OSError, TimeoutError) as e:
             raise ConnectionError(f"texgl.batch: cannot reach the Dask scheduler at {client} "
                                   f"({type(e).__name__}: {e})") from None
