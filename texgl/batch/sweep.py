@@ -85,6 +85,11 @@ def _budget_check(size):
                          f"texgl.config.MAX_ALLOCATION ({config.MAX_ALLOCATION >> 20} MiB)")
 
 
+def _meta(keys, report) -> dict:
+    import texgl
+    return {"texgl": texgl.__version__, "keys": keys, "failed": len(report.failed)}
+
+
 def _output(output, fmt, points_json, size, keys):
     from .output import PngFolder, ZarrOutput
     if output is None:
@@ -178,6 +183,10 @@ def render_sweep(func, grid, size=(256, 256), client=None, output=None, *, forma
         else:
             todo.append(i)
 
+    if not todo:                     # everything is there already: no cluster needed
+        report.output = out.finish(_meta(keys, report))
+        return report
+
     with cluster.connect(client, workers) as c:
         window = max_in_flight or max(8, 4 * cluster.total_threads(c))
         bar = cluster.Progress(progress, len(todo), "texgl sweep")
@@ -220,9 +229,7 @@ def render_sweep(func, grid, size=(256, 256), client=None, output=None, *, forma
             report.seconds = time.perf_counter() - t0
     report.failed.sort(key=lambda f: f["index"])
     if out is not None:
-        import texgl
-        report.output = out.finish({"texgl": texgl.__version__, "keys": keys,
-                                    "failed": len(report.failed)})
+        report.output = out.finish(_meta(keys, report))
         return report
     if report.failed:
         f = report.failed[0]
