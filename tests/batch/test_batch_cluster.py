@@ -387,14 +387,9 @@ def test_cli_programs_and_gallery_on_a_scheduler(address, programs, tmp_path, ca
     assert rc == 0 and (out / "main.png").exists()
     assert "1 done, 0 failed" in capsys.readouterr().out
 
-    from texgl.scenes import get, render_texgl
-    names = ["scissor_clear_draw", "wrap_repeat_linear"]
     g = tmp_path / "g"
-    assert cli.main(["gallery", str(g), *names, "--scheduler", address]) == 0
-    page = (g / "index.html").read_text()
-    for n in names:
-        assert f'src="{n}.png"' in page
-        assert np.array_equal(read_png(g / f"{n}.png"), np.asarray(render_texgl(get(n))))
+    assert cli.main(["gallery", str(g), *GALLERY_SCENES, "--scheduler", address]) == 0
+    _check_gallery(g)
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -433,9 +428,31 @@ def test_cli_sweep_bad_function_is_one_line(tmp_path, capsys, spec, message):
 
 # --- the default local cluster ---------------------------------------------------------------
 
-def test_default_local_cluster(tmp_path):
-    # client=None: texgl.batch starts (and closes) its own cluster.
+GALLERY_SCENES = ["scissor_clear_draw", "wrap_repeat_linear"]
+
+
+def _check_gallery(folder):
+    from texgl.scenes import get, render_texgl
+    page = (folder / "index.html").read_text()
+    for n in GALLERY_SCENES:
+        assert f'src="{n}.png"' in page
+        assert np.array_equal(read_png(folder / f"{n}.png"), np.asarray(render_texgl(get(n))))
+
+
+def test_gallery_on_a_client(client, tmp_path):
+    index, failed = batch.render_gallery(tmp_path / "g", names=GALLERY_SCENES, client=client)
+    assert failed == 0 and index == tmp_path / "g" / "index.html"
+    _check_gallery(tmp_path / "g")
+
+
+def test_default_local_cluster(programs, tmp_path):
+    # client=None: texgl.batch starts (and closes) its own cluster, for each path.
     images = batch.render_sweep(sweep_scenes.textured_quad, {"angle": [5, 50]}, size=SIZE,
                                 workers=1)
     ref = serial(sweep_scenes.textured_quad, [{"angle": 5}, {"angle": 50}])
     assert all(np.array_equal(a, b) for a, b in zip(images, ref))
+    rep = batch.run_programs([programs / "alice" / "main.py"], frames=1, workers=1)
+    assert rep.results[0].ok and rep.results[0].images[0].shape == (40, 48, 4)
+    index, failed = batch.render_gallery(tmp_path / "g", names=GALLERY_SCENES, workers=1)
+    assert failed == 0
+    _check_gallery(tmp_path / "g")
