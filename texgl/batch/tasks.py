@@ -347,6 +347,17 @@ def _kill_group(proc: subprocess.Popen) -> None:
         proc.kill()
 
 
+#: Bytes of a program's stdout and stderr kept (the end), so a chatty program's
+#: result stays small.
+MAX_OUTPUT = 256 << 10
+
+
+def _tail(data: bytes) -> str:
+    if len(data) > MAX_OUTPUT:
+        data = b"[... %d bytes cut ...]\n" % (len(data) - MAX_OUTPUT) + data[-MAX_OUTPUT:]
+    return data.decode(errors="replace")
+
+
 def program_task(path: str, source: bytes, frames: int, timeout: float, index: int,
                  keys_env: dict | None = None) -> dict:
     """Worker side of run_programs: ``texgl run PROG`` in a child process, with a timeout.
@@ -403,7 +414,7 @@ def program_task(path: str, source: bytes, frames: int, timeout: float, index: i
         status = "failed"
         err = (err or b"") + b"\ntexgl batch: the program saved no window (did it reach glutMainLoop?)\n"
     return {"index": index, "path": path, "status": status, "exit_code": code,
-            "stdout": out.decode(errors="replace"), "stderr": err.decode(errors="replace"),
+            "stdout": _tail(out), "stderr": _tail(err),
             "files": files, "seconds": time.perf_counter() - t0, "timeout": timeout}
 
 
