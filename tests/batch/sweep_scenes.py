@@ -67,3 +67,10 @@ def fails_at(angle, bad=-1):
     if angle == bad:
         raise RuntimeError(f"no picture at angle {angle}")
     textured_quad(angle)
+
+
+def worker_state():
+    """(warmed up, kernel cache folder) of the process it runs in."""
+    from texgl import _cache
+    from texgl.batch import tasks
+    return tasks._WARM["done"], str(_cache.numba_cache_dir())

@@ -73,6 +73,14 @@ def read_png(path) -> np.ndarray:
     return batch_output.decode_png(path)[0]
 
 
+def test_workers_are_warm_and_share_the_kernel_cache(client):
+    from texgl import _cache
+    batch.render_sweep(sweep_scenes.api_quad, [{"shade": 0.5}], size=(4, 4), client=client)
+    states = client.run(sweep_scenes.worker_state)
+    assert len(states) == 2
+    assert all(v == (True, str(_cache.numba_cache_dir())) for v in states.values()), states
+
+
 # --- identical to serial ---------------------------------------------------------------------
 
 def test_sweep_images_bit_identical_to_serial(client):
