@@ -122,7 +122,7 @@ def cmd_gallery(args) -> int:
         from texgl.scenes import REGISTRY
         n = sum(1 for s in REGISTRY.values() if s.gallery)
     print(f"texgl gallery: {n - failed} done, {failed} failed of {n} in {seconds:.1f} s, "
-          f"cluster start-up included ({(n - failed) / seconds if seconds > 0 else 0:.1f} "
+          f"wall time with the cluster set-up ({(n - failed) / seconds if seconds > 0 else 0:.1f} "
           "frames/s)", file=sys.stderr)
     print(index)
     if failed:

@@ -26,6 +26,7 @@ import sys
 import uuid
 
 try:
+    import dask
     from distributed import Client, WorkerPlugin, as_completed
 except ImportError as e:                     # pragma: no cover - exercised without the extra
     raise ImportError("texgl.batch needs Dask: pip install 'texgl[batch]' "
@@ -53,6 +54,23 @@ def _worker_env() -> dict:
             tasks.THREADS_ENV: "1"}
 
 
+#: Dask settings for texgl's local workers (measured on a 256x256 textured,
+#: lit teapot frame: 17-20 ms in a plain process).
+#:
+#: * The nanny exports MALLOC_TRIM_THRESHOLD_=65536 before it spawns a worker
+#:   (so freed memory goes back to the OS at once).  Setting it at all also
+#:   turns off glibc's dynamic mmap threshold: every large temporary array of
+#:   a frame is then a fresh mmap with its page faults, and frames took 28-35
+#:   ms.  None unsets it (a value the user exported is kept).
+#: * The worker's statistical profiler samples every thread's stack every
+#:   10 ms; off, since texgl's time is in its kernels.
+#:
+#: For ``dask worker`` on a cluster the same two settings go in a Dask YAML
+#: file (README: running on a cluster).
+WORKER_CONFIG = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+                 "distributed.worker.profile.enabled": False}
+
+
 def local_cluster(workers: int | None = None, memory_limit="auto") -> Client:
     """Start a LocalCluster on 127.0.0.1 and return a Client to it.
 
@@ -75,9 +93,10 @@ def local_cluster(workers: int | None = None, memory_limit="auto") -> Client:
     # A Client given cluster keywords starts the LocalCluster itself and
     # closes it with client.close().  Everything listens on 127.0.0.1 only; the
     # scheduler's HTTP endpoint (there even without a dashboard) on a free port.
-    return Client(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                  dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR,
-                  memory_limit=memory_limit, env=_worker_env(), set_as_default=False)
+    with dask.config.set(WORKER_CONFIG):
+        return Client(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR,
+                      memory_limit=memory_limit, env=_worker_env(), set_as_default=False)
 
 
 @contextlib.contextmanager
