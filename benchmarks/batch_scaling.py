@@ -2,16 +2,18 @@
 
     python benchmarks/batch_scaling.py [--points 256] [--size 256] [--repeat 2]
 
-One run measures, in this order:
+One run measures:
 
 * serial: :func:`texgl.batch.render_point` in a loop in this process (what
   the batch results are compared with);
-* a local Dask cluster of 1, then 2 single-threaded worker processes:
-  ``render_sweep(..., output=None)`` (images gathered in grid order), and
-  with 2 workers also streamed to a folder of PNGs with a manifest.
+* local Dask clusters of 1 and of 2 single-threaded worker processes (both
+  started first): ``render_sweep(..., output=None)`` (images gathered in
+  grid order), and with 2 workers also streamed to a folder of PNGs with a
+  manifest.
 
-Each timing is the best of ``--repeat`` runs (the VM adds random delays that
-only ever add).  Cluster start-up and the workers' warm-up are timed
+The four runs take turns, ``--repeat`` times, and each timing is the best
+of its repeats (the VM and the other tenants of the machine add delays
+that only ever add).  Cluster start-up and the workers' warm-up are timed
 separately and are not in the frames per second.  The overhead per task is
 (time on 1 worker - serial time) / points: scheduling, pickling the
 function, sending the image back.  It prints a Markdown table.
@@ -84,76 +86,77 @@ def grid(points: int) -> dict:
             "filter": ["nearest", "linear"]}
 
 
-def best(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--points", type=int, default=256)
     ap.add_argument("--size", type=int, default=256)
-    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args(argv)
 
     from texgl import batch
+    from texgl.batch import cluster
 
     size = (args.size, args.size)
     g = grid(args.points)
     points = batch.expand_grid(g)
     n = len(points)
-    rows = []
 
     batch.render_point(frame, points[0], size)                        # warm this process
-    t_serial = best(lambda: [batch.render_point(frame, p, size) for p in points], args.repeat)
-    rows.append(("serial loop (render_point)", "-", "-", t_serial, None))
     reference = [batch.render_point(frame, p, size) for p in points[:4]]
+    clients, startup = {}, {}
+    tmp = Path(tempfile.mkdtemp(prefix="texgl-bench-"))
+    try:
+        for workers in (1, 2):
+            t0 = time.perf_counter()
+            c = batch.local_cluster(workers)
+            cluster.prepare(c)
+            # this scene's kernels on every worker, outside the timings
+            batch.render_sweep(frame, points[:2 * workers], size=size, client=c)
+            startup[workers] = time.perf_counter() - t0
+            clients[workers] = c
 
-    for workers in (1, 2):
-        t0 = time.perf_counter()
-        client = batch.local_cluster(workers)
-        from texgl.batch import cluster
-        cluster.prepare(client)
-        # this scene's kernels on every worker, outside the timings
-        batch.render_sweep(frame, points[:2 * workers], size=size, client=client)
-        startup = time.perf_counter() - t0
-        try:
-            images = []
+        def serial():
+            for p in points:
+                batch.render_point(frame, p, size)
 
-            def gathered():
-                images[:] = batch.render_sweep(frame, g, size=size, client=client)
-            t = best(gathered, args.repeat)
-            assert all(np.array_equal(a, b) for a, b in zip(images[:4], reference)), \
-                "batch images differ from the serial ones"
-            rows.append(("render_sweep, images returned", workers, startup, t, t_serial))
-            if workers == 2:
-                tmp = Path(tempfile.mkdtemp(prefix="texgl-bench-"))
-                try:
-                    def to_png():
-                        shutil.rmtree(tmp / "out", ignore_errors=True)
-                        batch.render_sweep(frame, g, size=size, client=client, output=tmp / "out")
-                    t = best(to_png, args.repeat)
-                    rows.append(("render_sweep, PNG folder + manifest", workers, startup, t, t_serial))
-                finally:
-                    shutil.rmtree(tmp, ignore_errors=True)
-        finally:
-            client.close()
+        def gathered(workers):
+            def run():
+                images = batch.render_sweep(frame, g, size=size, client=clients[workers])
+                assert all(np.array_equal(a, b) for a, b in zip(images[:4], reference)), \
+                    "batch images differ from the serial ones"
+            return run
 
-    t_one = next(r[3] for r in rows if r[1] == 1)
+        def to_png():
+            shutil.rmtree(tmp / "out", ignore_errors=True)
+            batch.render_sweep(frame, g, size=size, client=clients[2], output=tmp / "out")
+
+        runs = [("serial loop (render_point)", None, serial),
+                ("render_sweep, images returned", 1, gathered(1)),
+                ("render_sweep, images returned", 2, gathered(2)),
+                ("render_sweep, PNG folder + manifest", 2, to_png)]
+        times = [[] for _ in runs]
+        # Interleaved repeats, so a change in the machine's load hits every run alike.
+        for _ in range(args.repeat):
+            for k, (_, _, fn) in enumerate(runs):
+                t0 = time.perf_counter()
+                fn()
+                times[k].append(time.perf_counter() - t0)
+    finally:
+        for c in clients.values():
+            c.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    best = [min(t) for t in times]
+    t_serial, t_one = best[0], best[1]
     overhead_ms = 1000 * (t_one - t_serial) / n
     print(f"\n{n}-point sweep at {size[0]}x{size[1]} ({os.cpu_count()} cores, best of "
-          f"{args.repeat}); overhead per task on 1 worker vs the serial loop: "
-          f"{overhead_ms:.1f} ms\n")
+          f"{args.repeat}, load average {os.getloadavg()[0]:.1f}); overhead per task on 1 worker "
+          f"vs the serial loop: {overhead_ms:.1f} ms\n")
     print("| run | workers | cluster start + warm-up s | sweep s | frames/s | speed-up vs serial |")
     print("|---|---|---|---|---|---|")
-    for name, workers, startup, t, ref in rows:
-        st = f"{startup:.1f}" if isinstance(startup, float) else startup
-        sp = f"{ref / t:.2f}" if ref else "1.00"
-        print(f"| {name} | {workers} | {st} | {t:.2f} | {n / t:.1f} | {sp} |")
+    for (name, workers, _), t in zip(runs, best):
+        st = f"{startup[workers]:.1f}" if workers else "-"
+        print(f"| {name} | {workers or '-'} | {st} | {t:.2f} | {n / t:.1f} | {t_serial / t:.2f} |")
     return 0
 
 
