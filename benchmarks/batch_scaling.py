@@ -1,11 +1,12 @@
 """Scaling of texgl.batch: a 256-point sweep at 256x256, serial and on 1 and 2 local workers.
 
-    python benchmarks/batch_scaling.py [--points 256] [--size 256] [--repeat 2]
+    python benchmarks/batch_scaling.py [--points 256] [--size 256] [--repeat 3]
 
 One run measures:
 
 * serial: :func:`texgl.batch.render_point` in a loop in this process (what
-  the batch results are compared with);
+  the batch results are compared with), with one Numba thread (as each
+  worker task has) and with Numba's default (all cores for the tile kernel);
 * local Dask clusters of 1 and of 2 single-threaded worker processes (both
   started first): ``render_sweep(..., output=None)`` (images gathered in
   grid order), and with 2 workers also streamed to a folder of PNGs with a
@@ -15,7 +16,7 @@ The four runs take turns, ``--repeat`` times, and each timing is the best
 of its repeats (the VM and the other tenants of the machine add delays
 that only ever add).  Cluster start-up and the workers' warm-up are timed
 separately and are not in the frames per second.  The overhead per task is
-(time on 1 worker - serial time) / points: scheduling, pickling the
+(time on 1 worker - serial time with one thread) / points: scheduling, pickling the
 function, sending the image back.  It prints a Markdown table.
 """
 
@@ -115,9 +116,18 @@ def main(argv=None) -> int:
             startup[workers] = time.perf_counter() - t0
             clients[workers] = c
 
-        def serial():
-            for p in points:
-                batch.render_point(frame, p, size)
+        import numba
+        default_threads = numba.get_num_threads()
+
+        def serial(threads):
+            def run():
+                numba.set_num_threads(threads)
+                try:
+                    for p in points:
+                        batch.render_point(frame, p, size)
+                finally:
+                    numba.set_num_threads(default_threads)
+            return run
 
         def gathered(workers):
             def run():
@@ -130,7 +140,8 @@ def main(argv=None) -> int:
             shutil.rmtree(tmp / "out", ignore_errors=True)
             batch.render_sweep(frame, g, size=size, client=clients[2], output=tmp / "out")
 
-        runs = [("serial loop (render_point)", None, serial),
+        runs = [("serial loop, 1 Numba thread", None, serial(1)),
+                (f"serial loop, {default_threads} Numba threads", None, serial(default_threads)),
                 ("render_sweep, images returned", 1, gathered(1)),
                 ("render_sweep, images returned", 2, gathered(2)),
                 ("render_sweep, PNG folder + manifest", 2, to_png)]
@@ -147,12 +158,12 @@ def main(argv=None) -> int:
         shutil.rmtree(tmp, ignore_errors=True)
 
     best = [min(t) for t in times]
-    t_serial, t_one = best[0], best[1]
+    t_serial, t_one = best[0], best[2]
     overhead_ms = 1000 * (t_one - t_serial) / n
     print(f"\n{n}-point sweep at {size[0]}x{size[1]} ({os.cpu_count()} cores, best of "
           f"{args.repeat}, load average {os.getloadavg()[0]:.1f}); overhead per task on 1 worker "
           f"vs the serial loop: {overhead_ms:.1f} ms\n")
-    print("| run | workers | cluster start + warm-up s | sweep s | frames/s | speed-up vs serial |")
+    print("| run | workers | cluster start + warm-up s | sweep s | frames/s | speed-up vs serial (1 thread) |")
     print("|---|---|---|---|---|---|")
     for (name, workers, _), t in zip(runs, best):
         st = f"{startup[workers]:.1f}" if workers else "-"
