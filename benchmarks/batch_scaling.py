@@ -146,12 +146,23 @@ def main(argv=None) -> int:
                 ("render_sweep, images returned", 2, gathered(2)),
                 ("render_sweep, PNG folder + manifest", 2, to_png)]
         times = [[] for _ in runs]
+        cpu = [[] for _ in runs]          # (this process, the workers) CPU seconds
+        import psutil
+        workers_of = {w: [psutil.Process(pid) for pid in c.run(os.getpid).values()]
+                      for w, c in clients.items()}
+
+        def worker_cpu(procs):
+            return sum(sum(p.cpu_times()[:2]) for p in procs)
+
         # Interleaved repeats, so a change in the machine's load hits every run alike.
         for _ in range(args.repeat):
-            for k, (_, _, fn) in enumerate(runs):
+            for k, (_, workers, fn) in enumerate(runs):
+                procs = workers_of.get(workers, [])
+                c0, w0 = time.process_time(), worker_cpu(procs)
                 t0 = time.perf_counter()
                 fn()
                 times[k].append(time.perf_counter() - t0)
+                cpu[k].append((time.process_time() - c0, worker_cpu(procs) - w0))
     finally:
         for c in clients.values():
             c.close()
@@ -160,9 +171,19 @@ def main(argv=None) -> int:
     best = [min(t) for t in times]
     t_serial, t_one = best[0], best[2]
     overhead_ms = 1000 * (t_one - t_serial) / n
+    # CPU time does not depend on what else the machine runs: the serial loop's
+    # CPU per frame against the CPU a 1-worker task costs the worker and the
+    # client process (which also hosts the local scheduler).
+    serial_cpu = min(c for c, _ in cpu[0])
+    client_cpu = min(c for c, _ in cpu[2])
+    worker_cpu_ = min(w for _, w in cpu[2])
     print(f"\n{n}-point sweep at {size[0]}x{size[1]} ({os.cpu_count()} cores, best of "
-          f"{args.repeat}, load average {os.getloadavg()[0]:.1f}); overhead per task on 1 worker "
-          f"vs the serial loop: {overhead_ms:.1f} ms\n")
+          f"{args.repeat}, load average {os.getloadavg()[0]:.1f} at the end).")
+    print(f"Overhead per task, 1 worker against the serial loop with one thread: "
+          f"{overhead_ms:.1f} ms of wall time; in CPU time the worker spends "
+          f"{1000 * (worker_cpu_ - serial_cpu) / n:.1f} ms more per frame than the serial loop "
+          f"({1000 * serial_cpu / n:.1f} ms), and the client with the scheduler "
+          f"{1000 * client_cpu / n:.1f} ms per task.\n")
     print("| run | workers | cluster start + warm-up s | sweep s | frames/s | speed-up vs serial (1 thread) |")
     print("|---|---|---|---|---|---|")
     for (name, workers, _), t in zip(runs, best):

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import itertools
 import logging
 import os
 import sys
@@ -221,32 +222,41 @@ def stream(client: Client, func, jobs, on_result, on_error, window: int, label: 
     token = uuid.uuid4().hex[:12]
     it = iter(jobs)
     inflight: dict = {}                       # key -> (index, future)
-    ac = as_completed(loop=client.loop)
+    # with_results: the client's event loop gathers each result as it finishes,
+    # instead of one blocking round trip per future from this thread.
+    ac = as_completed(loop=client.loop, with_results=True, raise_errors=False)
     peak = 0
 
     def top_up():
+        # Refill in batches, once half the window has drained: one client.map
+        # is one message to the scheduler, where one submit per task cost the
+        # client process (which hosts a local scheduler) about 3 ms more CPU
+        # per task.
         nonlocal peak
-        while len(inflight) < window:
-            try:
-                index, args = next(it)
-            except StopIteration:
-                return
-            fut = client.submit(func, *args, key=f"texgl-{label}-{token}-{index}", pure=False)
+        if len(inflight) > window // 2:
+            return
+        batch = list(itertools.islice(it, window - len(inflight)))
+        if not batch:
+            return
+        indices = [index for index, _ in batch]
+        columns = list(zip(*(args for _, args in batch)))
+        futures = client.map(func, *columns, key=[f"texgl-{label}-{token}-{i}" for i in indices],
+                             pure=False)
+        for index, fut in zip(indices, futures):
             inflight[fut.key] = (index, fut)
-            ac.add(fut)
-            peak = max(peak, len(inflight))
+        ac.update(futures)
+        peak = max(peak, len(inflight))
 
     try:
         top_up()
-        for fut in ac:
+        for fut, res in ac:
             index, _ = inflight.pop(fut.key)
-            try:
-                res = fut.result()
-            except Exception as e:            # KilledWorker, CancelledError, ...
-                on_error(index, e)
-            else:
+            if fut.status == "finished":
                 on_result(index, res)
-                res = None
+            else:                             # KilledWorker, CancelledError, ...
+                on_error(index, res if isinstance(res, BaseException)
+                         else RuntimeError(f"task {fut.key} {fut.status}"))
+            res = None
             fut.release()
             top_up()
     except BaseException:

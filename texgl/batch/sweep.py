@@ -142,7 +142,8 @@ def render_sweep(func, grid, size=(256, 256), client=None, output=None, *, forma
         True draws a progress bar on stderr; a callable gets ``(done, total)``
         after each point.
     max_in_flight : int, optional
-        Tasks submitted ahead of collection (default four per worker thread);
+        Tasks submitted ahead of collection (default eight per worker thread, at
+        least 16); they are submitted in batches once half have come back;
         bounds the memory the client and the scheduler hold.
 
     Returns
@@ -188,7 +189,7 @@ def render_sweep(func, grid, size=(256, 256), client=None, output=None, *, forma
         return report
 
     with cluster.connect(client, workers) as c:
-        window = max_in_flight or max(8, 4 * cluster.total_threads(c))
+        window = max_in_flight or max(16, 8 * cluster.total_threads(c))
         bar = cluster.Progress(progress, len(todo), "texgl sweep")
         pj = [tasks.dumps(p) for p in points_json] if points_json is not None else None
 
