@@ -104,8 +104,9 @@ def test_batch_extra_declared():
     import tomllib
     meta = tomllib.loads((ROOT / "pyproject.toml").read_text())
     extra = " ".join(meta["project"]["optional-dependencies"]["batch"])
-    for dep in ("dask[distributed]", "zarr", "tqdm"):
+    for dep in ("dask[distributed]", "zarr"):
         assert dep in extra
+    assert any(d.startswith("tqdm") for d in meta["project"]["dependencies"])   # progress bars
     readme = (ROOT / "README.md").read_text()
     block = readme.split("<!-- test-command -->")[1].split("<!-- /test-command -->")[0]
     commands = [ln for ln in block.splitlines() if ln.strip().startswith("$")]
