@@ -246,12 +246,12 @@ def texture_environment(primary, units) -> np.ndarray:
             has = 0 <= u < len(units) and units[u] is not None
             return K.ROW_TEXTURE0 + u if has else K.ROW_ZERO
 
-        rrow = np.array([row(x) for x in comb.rgb_sources], np.int64)
-        arow = np.array([row(x) for x in comb.alpha_sources], np.int64)
+        rrow = [row(x) for x in comb.rgb_sources]
+        arow = [row(x) for x in comb.alpha_sources]
         if n:
             K.combine_unit(n, int(comb.rgb_func), int(comb.alpha_func),
-                           np.array([int(o) for o in comb.rgb_operands], np.int64),
-                           np.array([int(o) for o in comb.alpha_operands], np.int64),
-                           rrow, arow, np.float32(comb.rgb_scale), np.float32(comb.alpha_scale),
-                           src)
+                           *[int(o) for o in comb.rgb_operands],
+                           *[int(o) for o in comb.alpha_operands], *rrow, *arow,
+                           np.float32(comb.rgb_scale), np.float32(comb.alpha_scale), src,
+                           np.empty((3, 4, n), np.float32))
     return np.ascontiguousarray(src[K.ROW_PREVIOUS].T)

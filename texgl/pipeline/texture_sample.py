@@ -438,7 +438,7 @@ def sample_texture(images: MipmapImages, params: SamplerParams, coords, derivs,
         if derivs.shape != (n, 6):
             raise ValueError(f"derivs must be ({n}, 6), got {derivs.shape}")
     K.sample_stream(images.blob, ip, sampler_floats(params, unit_lod_bias), coords, derivs,
-                    out, K.LOG2_TABLE, K.EWA_LUT)
+                    out)
     return out
 
 
@@ -471,5 +471,5 @@ def compute_lambda(images: MipmapImages, params: SamplerParams, derivs) -> np.nd
     derivs = np.ascontiguousarray(derivs, dtype=np.float32)
     out = np.empty(derivs.shape[0], np.float32)
     w0, h0, d0 = images.base_size
-    K.lambda_kernel(int(params.target), derivs, w0, h0, d0, K.LOG2_TABLE, out)
+    K.lambda_kernel(int(params.target), derivs, w0, h0, d0, out)
     return out

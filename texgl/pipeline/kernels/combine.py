@@ -67,54 +67,75 @@ SRC_ROWS = 12
 
 
 @njit(cache=True, inline="always")
-def _operand(op, src, row, i, c):
-    """Channel c (0-2) of an RGB operand, or the alpha operand when c == 3."""
-    if c == 3:
-        # Alpha operands: SRC_ALPHA / ONE_MINUS_SRC_ALPHA (colour ops act alike).
-        if op == OP_ONE_MINUS_SRC_ALPHA or op == OP_ONE_MINUS_SRC_COLOR:
-            return _F1 - src[row, 3, i]
-        return src[row, 3, i]
-    if op == OP_SRC_COLOR:
-        return src[row, c, i]
-    if op == OP_ONE_MINUS_SRC_COLOR:
-        return _F1 - src[row, c, i]
-    if op == OP_SRC_ALPHA:
-        return src[row, 3, i]
-    return _F1 - src[row, 3, i]
-
-
-@njit(cache=True, inline="always")
-def _func(f, a0, a1, a2):
-    """One channel of a combiner function (spec table 3.20)."""
-    if f == REPLACE:
-        return a0
-    if f == MODULATE:
-        return a0 * a1
-    if f == ADD:
-        return a0 + a1
-    if f == ADD_SIGNED:
-        return a0 + a1 - _FHALF
-    if f == INTERPOLATE:
-        return a0 * a2 + a1 * (_F1 - a2)
-    if f == SUBTRACT:
-        return a0 - a1
-    return a0  # DOT3 handled by the caller
-
-
-@njit(cache=True, inline="always")
 def _clamp01(x):
     return min(max(x, _F0), _F1)
 
 
 @njit(cache=True, error_model="numpy")
-def combine_unit(m, rf, af, rop, aop, rrow, arow, rgb_scale, alpha_scale, src):
+def _rgb_argument(op, src, row, m, arg, j):
+    """arg[j, 0:3] = RGB operand ``op`` of source row ``row`` (spec table 3.19)."""
+    alpha = op == OP_SRC_ALPHA or op == OP_ONE_MINUS_SRC_ALPHA
+    invert = op == OP_ONE_MINUS_SRC_COLOR or op == OP_ONE_MINUS_SRC_ALPHA
+    for c in range(3):
+        sc = 3 if alpha else c
+        if invert:
+            for i in range(m):
+                arg[j, c, i] = _F1 - src[row, sc, i]
+        else:
+            for i in range(m):
+                arg[j, c, i] = src[row, sc, i]
+
+
+@njit(cache=True, error_model="numpy")
+def _alpha_argument(op, src, row, m, arg, j):
+    """arg[j, 3] = alpha operand ``op`` of source row ``row`` (the colour operands
+    act as their alpha counterparts)."""
+    if op == OP_ONE_MINUS_SRC_ALPHA or op == OP_ONE_MINUS_SRC_COLOR:
+        for i in range(m):
+            arg[j, 3, i] = _F1 - src[row, 3, i]
+    else:
+        for i in range(m):
+            arg[j, 3, i] = src[row, 3, i]
+
+
+@njit(cache=True, error_model="numpy")
+def _apply(f, c, m, arg, scale, out):
+    """out[c] = clamp(function f of the arguments' channel c, times scale) (table 3.20)."""
+    if f == REPLACE:
+        for i in range(m):
+            out[c, i] = _clamp01(arg[0, c, i] * scale)
+    elif f == MODULATE:
+        for i in range(m):
+            out[c, i] = _clamp01((arg[0, c, i] * arg[1, c, i]) * scale)
+    elif f == ADD:
+        for i in range(m):
+            out[c, i] = _clamp01((arg[0, c, i] + arg[1, c, i]) * scale)
+    elif f == ADD_SIGNED:
+        for i in range(m):
+            out[c, i] = _clamp01((arg[0, c, i] + arg[1, c, i] - _FHALF) * scale)
+    elif f == INTERPOLATE:
+        for i in range(m):
+            a2 = arg[2, c, i]
+            out[c, i] = _clamp01((arg[0, c, i] * a2 + arg[1, c, i] * (_F1 - a2)) * scale)
+    elif f == SUBTRACT:
+        for i in range(m):
+            out[c, i] = _clamp01((arg[0, c, i] - arg[1, c, i]) * scale)
+    else:
+        for i in range(m):
+            out[c, i] = _clamp01(arg[0, c, i] * scale)
+
+
+@njit(cache=True, error_model="numpy")
+def combine_unit(m, rf, af, rop0, rop1, rop2, aop0, aop1, aop2, r0, r1, r2, s0, s1, s2,
+                 rgb_scale, alpha_scale, src, arg):
     """One texture unit's combiner over fragments 0..m-1 (spec 3.8.13).
 
-    ``rf``/``af`` are the RGB and alpha functions, ``rop``/``aop`` (3,) the
-    operands and ``rrow``/``arow`` (3,) the rows of ``src`` (float32
-    (SRC_ROWS, 4, B)) that hold each argument's source.  The result, scaled
-    and clamped once, replaces ``src[ROW_PREVIOUS]``: each fragment reads
-    all its arguments before its result is written.
+    ``rf``/``af`` are the RGB and alpha functions, ``rop*``/``aop*`` the
+    operands and ``r*``/``s*`` the rows of ``src`` (float32 (SRC_ROWS, 4, B))
+    that hold each argument's source.  The operands are applied first, into
+    ``arg`` (float32 (3, 4, B)), so each function is one loop over the
+    fragments.  The result, scaled and clamped once, replaces
+    ``src[ROW_PREVIOUS]``.
     """
     dot3 = rf >= DOT3_RGB
     if rf >= DOT3_RGB_EXT:
@@ -122,31 +143,35 @@ def combine_unit(m, rf, af, rop, aop, rrow, arow, rgb_scale, alpha_scale, src):
     dot3_alpha = rf == DOT3_RGBA or rf == DOT3_RGBA_EXT
     if rf == DOT3_RGBA_EXT:
         alpha_scale = _F1
-    r0, r1, r2 = rrow[0], rrow[1], rrow[2]
-    s0, s1, s2 = arow[0], arow[1], arow[2]
-    o0, o1, o2 = rop[0], rop[1], rop[2]
-    for i in range(m):
-        if dot3:
+    n_rgb = 2 if dot3 else (1 if rf == REPLACE else (3 if rf == INTERPOLATE else 2))
+    _rgb_argument(rop0, src, r0, m, arg, 0)
+    if n_rgb >= 2:
+        _rgb_argument(rop1, src, r1, m, arg, 1)
+    if n_rgb == 3:
+        _rgb_argument(rop2, src, r2, m, arg, 2)
+    if not dot3_alpha:
+        n_alpha = 1 if af == REPLACE else (3 if af == INTERPOLATE else 2)
+        _alpha_argument(aop0, src, s0, m, arg, 0)
+        if n_alpha >= 2:
+            _alpha_argument(aop1, src, s1, m, arg, 1)
+        if n_alpha == 3:
+            _alpha_argument(aop2, src, s2, m, arg, 2)
+    out = src[ROW_PREVIOUS]
+    if dot3:
+        # dot(2 a0 - 1, 2 a1 - 1) = 4 sum (a0 - 1/2)(a1 - 1/2), replicated to RGB.
+        for i in range(m):
             d = _F0
             for c in range(3):
-                d += (_operand(o0, src, r0, i, c) - _FHALF) * (_operand(o1, src, r1, i, c) - _FHALF)
+                d += (arg[0, c, i] - _FHALF) * (arg[1, c, i] - _FHALF)
             d = _F2 * _F2 * d
-            cr = d
-            cg = d
-            cb = d
-        else:
-            cr = _func(rf, _operand(o0, src, r0, i, 0), _operand(o1, src, r1, i, 0),
-                       _operand(o2, src, r2, i, 0))
-            cg = _func(rf, _operand(o0, src, r0, i, 1), _operand(o1, src, r1, i, 1),
-                       _operand(o2, src, r2, i, 1))
-            cb = _func(rf, _operand(o0, src, r0, i, 2), _operand(o1, src, r1, i, 2),
-                       _operand(o2, src, r2, i, 2))
-        if dot3_alpha:
-            ca = cr
-        else:
-            ca = _func(af, _operand(aop[0], src, s0, i, 3), _operand(aop[1], src, s1, i, 3),
-                       _operand(aop[2], src, s2, i, 3))
-        src[ROW_PREVIOUS, 0, i] = _clamp01(cr * rgb_scale)
-        src[ROW_PREVIOUS, 1, i] = _clamp01(cg * rgb_scale)
-        src[ROW_PREVIOUS, 2, i] = _clamp01(cb * rgb_scale)
-        src[ROW_PREVIOUS, 3, i] = _clamp01(ca * alpha_scale)
+            v = _clamp01(d * rgb_scale)
+            out[0, i] = v
+            out[1, i] = v
+            out[2, i] = v
+            if dot3_alpha:
+                out[3, i] = _clamp01(d * alpha_scale)
+    else:
+        for c in range(3):
+            _apply(rf, c, m, arg, rgb_scale, out)
+    if not dot3_alpha:
+        _apply(af, 3, m, arg, alpha_scale, out)

@@ -105,7 +105,21 @@ def fast_log2(x, table):
     return np.float32(e - 1) + table[idx]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always")
+def _log2(x):
+    """:func:`fast_log2` on the module's LOG2_TABLE, which Numba compiles in as a
+    constant: no array argument, so no reference counting in fragment loops."""
+    if not (x > 0.0):
+        return np.float32(-127.0)
+    if math.isinf(x):
+        return np.float32(128.0)
+    m, e = math.frexp(x)
+    frac_bits = (2.0 * m - 1.0) * 8388608.0
+    idx = int(frac_bits + 16384.0) >> 15
+    return np.float32(e - 1) + LOG2_TABLE[idx]
+
+
+@njit(cache=True, inline="always")
 def _ifloor(x):
     # floor without a libm call; exact for |x| < 2**31.
     i = int(x)
@@ -114,113 +128,210 @@ def _ifloor(x):
     return i
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always")
 def _frac(x):
     return x - np.float32(_ifloor(x))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always")
 def _repeat(i, size):
     if (size & (size - 1)) == 0:
         return i & (size - 1)  # power of two: a mask, as softpipe's POT paths
     return i % size  # Python-style modulo: non-negative for size > 0
 
 
+# Each wrap mode's formula is a scalar function; wrap_nearest / wrap_linear
+# pick one per call, and the *_axis loops pick one per batch, so their inner
+# loops carry no per-texel choice of mode.
+
+@njit(cache=True, inline="always")
+def _wn_repeat(s, size):
+    return _repeat(_ifloor(s * np.float32(size)), size)
+
+
+@njit(cache=True, inline="always")
+def _wn_clamp(s, size):
+    fsize = np.float32(size)
+    u = s * fsize
+    if u <= _F0:
+        return 0
+    elif u >= fsize:
+        return size - 1
+    return _ifloor(u)
+
+
+@njit(cache=True, inline="always")
+def _wn_clamp_to_edge(s, size):
+    fsize = np.float32(size)
+    u = s * fsize
+    if u < _FHALF:
+        return 0
+    elif u > fsize - _FHALF:
+        return size - 1
+    return _ifloor(u)
+
+
+@njit(cache=True, inline="always")
+def _wn_clamp_to_border(s, size):
+    fsize = np.float32(size)
+    u = s * fsize
+    if u <= -_FHALF:
+        return -1
+    elif u >= fsize + _FHALF:
+        return size
+    return _ifloor(u)
+
+
+@njit(cache=True, inline="always")
+def _wn_mirrored_repeat(s, size):
+    fsize = np.float32(size)
+    flr = _ifloor(s)
+    u = _frac(s)
+    if flr & 1:
+        u = _F1 - u
+    lo = _F1 / (_F2 * fsize)
+    hi = _F1 - lo
+    if u < lo:
+        return 0
+    elif u > hi:
+        return size - 1
+    return _ifloor(u * fsize)
+
+
 @njit(cache=True, error_model="numpy")
 def wrap_nearest(s, size, mode):
     """Texel index for NEAREST (softpipe wrap_nearest_*); -1/size = border."""
-    fsize = np.float32(size)
     if mode == REPEAT:
-        return _repeat(_ifloor(s * fsize), size)
+        return _wn_repeat(s, size)
     elif mode == CLAMP:
-        u = s * fsize
-        if u <= _F0:
-            return 0
-        elif u >= fsize:
-            return size - 1
-        return _ifloor(u)
+        return _wn_clamp(s, size)
     elif mode == CLAMP_TO_EDGE:
-        u = s * fsize
-        if u < _FHALF:
-            return 0
-        elif u > fsize - _FHALF:
-            return size - 1
-        return _ifloor(u)
+        return _wn_clamp_to_edge(s, size)
     elif mode == CLAMP_TO_BORDER:
-        u = s * fsize
-        if u <= -_FHALF:
-            return -1
-        elif u >= fsize + _FHALF:
-            return size
-        return _ifloor(u)
-    else:  # MIRRORED_REPEAT
-        flr = _ifloor(s)
-        u = _frac(s)
-        if flr & 1:
-            u = _F1 - u
-        lo = _F1 / (_F2 * fsize)
-        hi = _F1 - lo
-        if u < lo:
-            return 0
-        elif u > hi:
-            return size - 1
-        return _ifloor(u * fsize)
+        return _wn_clamp_to_border(s, size)
+    return _wn_mirrored_repeat(s, size)
+
+
+@njit(cache=True, inline="always")
+def _wl_repeat(s, size):
+    u = s * np.float32(size) - _FHALF
+    i0 = _repeat(_ifloor(u), size)
+    i1 = _repeat(i0 + 1, size)
+    return i0, i1, _frac(u)
+
+
+@njit(cache=True, inline="always")
+def _wl_clamp(s, size):
+    fsize = np.float32(size)
+    u = min(max(s * fsize, _F0), fsize) - _FHALF
+    i0 = _ifloor(u)
+    return i0, i0 + 1, _frac(u)
+
+
+@njit(cache=True, inline="always")
+def _wl_clamp_to_edge(s, size):
+    fsize = np.float32(size)
+    u = min(max(s * fsize, _F0), fsize) - _FHALF
+    i0 = _ifloor(u)
+    i1 = i0 + 1
+    if i0 < 0:
+        i0 = 0
+    if i1 >= size:
+        i1 = size - 1
+    return i0, i1, _frac(u)
+
+
+@njit(cache=True, inline="always")
+def _wl_clamp_to_border(s, size):
+    fsize = np.float32(size)
+    u = min(max(s * fsize, np.float32(-1.0)), fsize + _FHALF) - _FHALF
+    i0 = _ifloor(u)
+    return i0, i0 + 1, _frac(u)
+
+
+@njit(cache=True, inline="always")
+def _wl_mirrored_repeat(s, size):
+    fsize = np.float32(size)
+    flr = _ifloor(s)
+    no_mirror = (flr & 1) == 0
+    u = _frac(s)
+    if no_mirror:
+        u = u * fsize - _FHALF
+    else:
+        u = _F1 - u
+        u = u * fsize + _FHALF
+    i0 = _ifloor(u)
+    if no_mirror:
+        i1 = i0 + 1
+    else:
+        i1 = i0 - 1
+    if i0 < 0:
+        i0 = 1 + i0
+    if i0 >= size:
+        i0 = size - 1
+    if i1 >= size:
+        i1 = size - 1
+    if i1 < 0:
+        i1 = 1 + i1
+    if no_mirror:
+        w = _frac(u)
+    else:
+        w = _frac(_F1 - u)
+    return i0, i1, w
 
 
 @njit(cache=True, error_model="numpy")
 def wrap_linear(s, size, mode):
     """(i0, i1, weight) for LINEAR (softpipe wrap_linear_*)."""
-    fsize = np.float32(size)
     if mode == REPEAT:
-        u = s * fsize - _FHALF
-        i0 = _repeat(_ifloor(u), size)
-        i1 = _repeat(i0 + 1, size)
-        return i0, i1, _frac(u)
+        return _wl_repeat(s, size)
     elif mode == CLAMP:
-        u = min(max(s * fsize, _F0), fsize) - _FHALF
-        i0 = _ifloor(u)
-        return i0, i0 + 1, _frac(u)
+        return _wl_clamp(s, size)
     elif mode == CLAMP_TO_EDGE:
-        u = min(max(s * fsize, _F0), fsize) - _FHALF
-        i0 = _ifloor(u)
-        i1 = i0 + 1
-        if i0 < 0:
-            i0 = 0
-        if i1 >= size:
-            i1 = size - 1
-        return i0, i1, _frac(u)
+        return _wl_clamp_to_edge(s, size)
     elif mode == CLAMP_TO_BORDER:
-        u = min(max(s * fsize, np.float32(-1.0)), fsize + _FHALF) - _FHALF
-        i0 = _ifloor(u)
-        return i0, i0 + 1, _frac(u)
-    else:  # MIRRORED_REPEAT
-        flr = _ifloor(s)
-        no_mirror = (flr & 1) == 0
-        u = _frac(s)
-        if no_mirror:
-            u = u * fsize - _FHALF
-        else:
-            u = _F1 - u
-            u = u * fsize + _FHALF
-        i0 = _ifloor(u)
-        if no_mirror:
-            i1 = i0 + 1
-        else:
-            i1 = i0 - 1
-        if i0 < 0:
-            i0 = 1 + i0
-        if i0 >= size:
-            i0 = size - 1
-        if i1 >= size:
-            i1 = size - 1
-        if i1 < 0:
-            i1 = 1 + i1
-        if no_mirror:
-            w = _frac(u)
-        else:
-            w = _frac(_F1 - u)
-        return i0, i1, w
+        return _wl_clamp_to_border(s, size)
+    return _wl_mirrored_repeat(s, size)
 
+
+@njit(cache=True, error_model="numpy")
+def wrap_nearest_axis(mode, coord, n, size, out):
+    """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n."""
+    if mode == REPEAT:
+        for i in range(n):
+            out[i] = _wn_repeat(coord[i], size[i])
+    elif mode == CLAMP:
+        for i in range(n):
+            out[i] = _wn_clamp(coord[i], size[i])
+    elif mode == CLAMP_TO_EDGE:
+        for i in range(n):
+            out[i] = _wn_clamp_to_edge(coord[i], size[i])
+    elif mode == CLAMP_TO_BORDER:
+        for i in range(n):
+            out[i] = _wn_clamp_to_border(coord[i], size[i])
+    else:
+        for i in range(n):
+            out[i] = _wn_mirrored_repeat(coord[i], size[i])
+
+
+@njit(cache=True, error_model="numpy")
+def wrap_linear_axis(mode, coord, n, size, i0, i1, weight):
+    """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n."""
+    if mode == REPEAT:
+        for i in range(n):
+            i0[i], i1[i], weight[i] = _wl_repeat(coord[i], size[i])
+    elif mode == CLAMP:
+        for i in range(n):
+            i0[i], i1[i], weight[i] = _wl_clamp(coord[i], size[i])
+    elif mode == CLAMP_TO_EDGE:
+        for i in range(n):
+            i0[i], i1[i], weight[i] = _wl_clamp_to_edge(coord[i], size[i])
+    elif mode == CLAMP_TO_BORDER:
+        for i in range(n):
+            i0[i], i1[i], weight[i] = _wl_clamp_to_border(coord[i], size[i])
+    else:
+        for i in range(n):
+            i0[i], i1[i], weight[i] = _wl_mirrored_repeat(coord[i], size[i])
 
 
 @njit(cache=True, error_model="numpy")
@@ -251,8 +362,8 @@ def cube_face(rx, ry, rz):
 
 
 
-@njit(cache=True, error_model="numpy")
-def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0, table):
+@njit(cache=True, inline="always")
+def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0):
     """Unbiased lambda from the six derivatives (softpipe compute_lambda_*)."""
     dsdx = abs(dsdx)
     dtdx = abs(dtdx)
@@ -271,10 +382,10 @@ def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0, table
     else:
         rho = (max(max(max(dsdx, dsdy), max(dtdx, dtdy)), max(drdx, drdy))
                * np.float32(w0) / _F2)
-    return fast_log2(rho, table)
+    return _log2(rho)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always")
 def _lerp(a, v0, v1):
     return v0 + a * (v1 - v0)
 
@@ -373,82 +484,123 @@ def _gather(blob, fblob, ntaps, n, taps, vals, border):
                 vals[c, j, i] = border[c] if border_tap else fblob[lut + 256 * c + code]
 
 
+# Rows of sample_levels' int64 scratch ``taps`` (TAP_ROWS, B).
+TAP_OFF = 8        # the level's texel offset, width, height, depth per fragment
+TAP_W = 9
+TAP_H = 10
+TAP_D = 11
+TAP_X0 = 12        # wrapped texel coordinates, two per axis
+TAP_X1 = 13
+TAP_Y0 = 14
+TAP_Y1 = 15
+TAP_Z0 = 16
+TAP_Z1 = 17
+TAP_ROWS = 18
+
+
+@njit(cache=True, error_model="numpy")
+def _level_rows(blob, n, lvl, taps):
+    """Each fragment's level (offset, width, height, depth) into taps[TAP_OFF:TAP_D+1]."""
+    base = np.int64(blob[TB_LEVELS])
+    for i in range(n):
+        k = base + 4 * lvl[i]
+        taps[TAP_OFF, i] = np.int64(blob[k])
+        taps[TAP_W, i] = np.int64(blob[k + 1])
+        taps[TAP_H, i] = np.int64(blob[k + 2])
+        taps[TAP_D, i] = np.int64(blob[k + 3])
+
+
+@njit(cache=True, error_model="numpy")
+def _tap_rows(dims, n, x_row, y_row, z_row, taps, j):
+    """taps[j] = the texel index of (taps[x_row], taps[y_row], taps[z_row]) in
+    each fragment's level, or -1 (the border colour) outside it (y, z are 0
+    for 1D / 2D, as their rows are not read)."""
+    for i in range(n):
+        off = taps[TAP_OFF, i]
+        w = taps[TAP_W, i]
+        h = taps[TAP_H, i]
+        x = taps[x_row, i]
+        y = taps[y_row, i] if dims >= 2 else np.int64(0)
+        z = taps[z_row, i] if dims == 3 else np.int64(0)
+        inside = x >= 0 and x < w and y >= 0 and y < h and z >= 0 and z < taps[TAP_D, i]
+        taps[j, i] = off + (z * h + y) * w + x if inside else np.int64(-1)
+
+
 @njit(cache=True, error_model="numpy")
 def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
                   n, s, t, r, lvl, taps, wgt, vals, out, o):
     """Filter fragments 0..n-1 each at its own level (NEAREST or LINEAR).
 
     ``s``, ``t``, ``r`` are projected coordinates, ``lvl`` the level-table
-    entry of each fragment.  Writes RGBA into ``out[:, o + i]``.  Three
-    passes: texel indices and weights (softpipe wrap_nearest_* /
-    wrap_linear_*), the taps' values (:func:`_gather`), then the filter
-    (softpipe lerp_2d order: along s, then t, then r).  ``taps`` int64
-    (8, B), ``wgt`` float32 (3, B) and ``vals`` float32 (4, 8, B) are scratch.
+    entry of each fragment.  Writes RGBA into ``out[:, o + i]``.  Stages, each
+    a loop over the fragments: the levels' sizes, texel coordinates and
+    weights per axis (softpipe wrap_nearest_* / wrap_linear_*, the mode chosen
+    once per axis), tap indices, the taps' values (:func:`_gather`), then the
+    filter (softpipe lerp_2d order: along s, then t, then r).  ``taps`` int64
+    (TAP_ROWS, B), ``wgt`` float32 (3, B) and ``vals`` float32 (4, 8, B) are
+    scratch.
     """
+    _level_rows(blob, n, lvl, taps)
     if filt == NEAREST:
-        for i in range(n):
-            off, w, h, d = level_info(blob, lvl[i])
-            x = wrap_nearest(s[i], w, ws)
-            y = 0
-            z = 0
-            if dims >= 2:
-                y = wrap_nearest(t[i], h, wt)
-            if dims == 3:
-                z = wrap_nearest(r[i], d, wr)
-            taps[0, i] = _index(off, w, h, d, x, y, z)
+        wrap_nearest_axis(ws, s, n, taps[TAP_W], taps[TAP_X0])
+        if dims >= 2:
+            wrap_nearest_axis(wt, t, n, taps[TAP_H], taps[TAP_Y0])
+        if dims == 3:
+            wrap_nearest_axis(wr, r, n, taps[TAP_D], taps[TAP_Z0])
+        _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
         _gather(blob, fblob, 1, n, taps, vals, border)
         for c in range(4):
             for i in range(n):
                 out[c, o + i] = vals[c, 0, i]
         return
-    for i in range(n):
-        off, w, h, d = level_info(blob, lvl[i])
-        x0, x1, a = wrap_linear(s[i], w, ws)
-        wgt[0, i] = a
-        y0 = 0
-        y1 = 0
-        if dims >= 2:
-            y0, y1, b = wrap_linear(t[i], h, wt)
-            wgt[1, i] = b
-        z0 = 0
-        z1 = 0
-        if dims == 3:
-            z0, z1, cc = wrap_linear(r[i], d, wr)
-            wgt[2, i] = cc
-        taps[0, i] = _index(off, w, h, d, x0, y0, z0)
-        taps[1, i] = _index(off, w, h, d, x1, y0, z0)
-        if dims >= 2:
-            taps[2, i] = _index(off, w, h, d, x0, y1, z0)
-            taps[3, i] = _index(off, w, h, d, x1, y1, z0)
-        if dims == 3:
-            taps[4, i] = _index(off, w, h, d, x0, y0, z1)
-            taps[5, i] = _index(off, w, h, d, x1, y0, z1)
-            taps[6, i] = _index(off, w, h, d, x0, y1, z1)
-            taps[7, i] = _index(off, w, h, d, x1, y1, z1)
-    ntaps = 2 if dims == 1 else (4 if dims == 2 else 8)
+    wrap_linear_axis(ws, s, n, taps[TAP_W], taps[TAP_X0], taps[TAP_X1], wgt[0])
+    if dims >= 2:
+        wrap_linear_axis(wt, t, n, taps[TAP_H], taps[TAP_Y0], taps[TAP_Y1], wgt[1])
+    if dims == 3:
+        wrap_linear_axis(wr, r, n, taps[TAP_D], taps[TAP_Z0], taps[TAP_Z1], wgt[2])
+    _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
+    _tap_rows(dims, n, TAP_X1, TAP_Y0, TAP_Z0, taps, 1)
+    ntaps = 2
+    if dims >= 2:
+        _tap_rows(dims, n, TAP_X0, TAP_Y1, TAP_Z0, taps, 2)
+        _tap_rows(dims, n, TAP_X1, TAP_Y1, TAP_Z0, taps, 3)
+        ntaps = 4
+    if dims == 3:
+        _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z1, taps, 4)
+        _tap_rows(dims, n, TAP_X1, TAP_Y0, TAP_Z1, taps, 5)
+        _tap_rows(dims, n, TAP_X0, TAP_Y1, TAP_Z1, taps, 6)
+        _tap_rows(dims, n, TAP_X1, TAP_Y1, TAP_Z1, taps, 7)
+        ntaps = 8
     _gather(blob, fblob, ntaps, n, taps, vals, border)
+    _filter(dims, n, wgt, vals, out, o)
+
+
+@njit(cache=True, error_model="numpy")
+def _filter(dims, n, wgt, vals, out, o):
+    """Linear filter of the gathered taps (softpipe lerp / lerp_2d / lerp_3d)."""
     for c in range(4):
-        v = vals[c]
         if dims == 1:
             for i in range(n):
-                out[c, o + i] = _lerp(wgt[0, i], v[0, i], v[1, i])
+                out[c, o + i] = _lerp(wgt[0, i], vals[c, 0, i], vals[c, 1, i])
         elif dims == 2:
             for i in range(n):
                 a = wgt[0, i]
-                out[c, o + i] = _lerp(wgt[1, i], _lerp(a, v[0, i], v[1, i]),
-                                      _lerp(a, v[2, i], v[3, i]))
+                out[c, o + i] = _lerp(wgt[1, i], _lerp(a, vals[c, 0, i], vals[c, 1, i]),
+                                      _lerp(a, vals[c, 2, i], vals[c, 3, i]))
         else:
             for i in range(n):
                 a = wgt[0, i]
                 b = wgt[1, i]
-                v0 = _lerp(b, _lerp(a, v[0, i], v[1, i]), _lerp(a, v[2, i], v[3, i]))
-                v1 = _lerp(b, _lerp(a, v[4, i], v[5, i]), _lerp(a, v[6, i], v[7, i]))
+                v0 = _lerp(b, _lerp(a, vals[c, 0, i], vals[c, 1, i]),
+                           _lerp(a, vals[c, 2, i], vals[c, 3, i]))
+                v1 = _lerp(b, _lerp(a, vals[c, 4, i], vals[c, 5, i]),
+                           _lerp(a, vals[c, 6, i], vals[c, 7, i]))
                 out[c, o + i] = _lerp(wgt[2, i], v0, v1)
 
 
 @njit(cache=True, error_model="numpy")
 def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
-         ws, wt, border, lut):
+         ws, wt, border):
     """softpipe img_filter_2d_ewa: Gaussian-weighted NEAREST texels of one level."""
     off, w, h, d = level_info(blob, face * nlevels + level)
     _, w0, h0, _ = level_info(blob, face * nlevels)
@@ -490,7 +642,7 @@ def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
         for u in range(u0, u1 + 1):
             if q < np.float32(EWA_LUT_SIZE):
                 qi = int(q) if q >= _F0 else 0
-                weight = lut[qi]
+                weight = EWA_LUT[qi]
                 ss = (np.float32(u) + _FHALF) / fw
                 tt = (np.float32(v) + _FHALF) / fh
                 k = _index(off, w, h, d, wrap_nearest(ss, w, ws), wrap_nearest(tt, h, wt), 0)
@@ -510,7 +662,7 @@ def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
 
 @njit(cache=True, error_model="numpy")
 def _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
-               fmax_aniso, s, t, dv, i, out, table, lut):
+               fmax_aniso, s, t, dv, i, out):
     """softpipe mip_filter_linear_aniso for fragment ``i``: lambda from the minor
     axis, the eccentricity limited to max_anisotropy^2, no mag/min switch."""
     _, w0i, h0i, _ = level_info(blob, 0)
@@ -527,7 +679,7 @@ def _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
     max_ecc = fmax_aniso * fmax_aniso
     if pmax2 / pmin2 > max_ecc:
         pmin2 = pmax2 / max_ecc
-    lod = _FHALF * fast_log2(pmin2, table) + fbias
+    lod = _FHALF * _log2(pmin2) + fbias
     lod = min(max(lod, fmin_lod), fmax_lod)
     level0 = int(lod)
     last = nlevels - 1
@@ -538,7 +690,7 @@ def _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
             out[c, i] = fetch_texel(blob, fblob, k, c, border)
         return
     p = _ewa(blob, fblob, nlevels, 0, level0, s, t, dudx, dvdx, dudy, dvdy,
-             ws, wt, border, lut)
+             ws, wt, border)
     out[0, i] = p[0]
     out[1, i] = p[1]
     out[2, i] = p[2]
@@ -562,8 +714,8 @@ SI_FILT = 2
 SI_FACE = 3
 SI_SUB = 4         # subset: fragment numbers
 SI_LVL2 = 5        # subset: levels
-SI_TAPS = 6        # 8 rows of tap indices
-SI_ROWS = 14
+SI_TAPS = 6        # sample_levels' TAP_ROWS rows: tap indices and texel coordinates
+SI_ROWS = SI_TAPS + TAP_ROWS
 
 
 @njit(cache=True, error_model="numpy")
@@ -584,7 +736,7 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
         return
     p = sf[SF_P1:SF_P1 + 4]
     sample_levels(blob, fblob, dims, filt, ws, wt, wr, border, k,
-                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + 8],
+                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
                   sf[SF_WGT:SF_WGT + 3], vals, p, 0)
     for j in range(k):
         i = si[SI_SUB, j]
@@ -595,7 +747,7 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
 @njit(cache=True, error_model="numpy")
 def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                 fmin_lod, fmax_lod, fbias, fswitch, fmax_aniso,
-                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals, table, lut):
+                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals):
     """Filter a texture at fragments 0..m-1 (spec 3.8.6-3.8.9, softpipe's rules).
 
     ``s_in``..``q_in`` are the interpolated (s, t, r, q) (float32 (B,)), ``dv``
@@ -633,12 +785,12 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
             lvl0[i] = 0
     if single:
         sample_levels(blob, fblob, dims, magf, ws, wt, wr, border, m, s, t, r,
-                      lvl0, si[SI_TAPS:SI_TAPS + 8], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
+                      lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
         return
     if aniso and target == TEX_2D:
         for i in range(m):
             _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod,
-                       fbias, fmax_aniso, s[i], t[i], dv, i, out, table, lut)
+                       fbias, fmax_aniso, s[i], t[i], dv, i, out)
         return
     # Level of detail per fragment; equal derivatives (a 2x2 quad) reuse lambda.
     _, w0, h0, d0 = level_info(blob, 0)
@@ -657,7 +809,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                 or dv[2, i] != dv[2, i - 1] or dv[3, i] != dv[3, i - 1]
                 or dv[4, i] != dv[4, i - 1] or dv[5, i] != dv[5, i - 1]):
             lam = compute_lambda(target, dv[0, i], dv[1, i], dv[2, i], dv[3, i], dv[4, i],
-                                 dv[5, i], w0, h0, d0, table)
+                                 dv[5, i], w0, h0, d0)
         lod = min(max(lam + fbias, fmin_lod), fmax_lod)
         lvl1[i] = -1
         if lod <= fswitch:
@@ -683,7 +835,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
     if n_nearest == 0 or n_nearest == m:
         f = NEAREST if n_nearest == m else LINEAR
         sample_levels(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
-                      lvl0, si[SI_TAPS:SI_TAPS + 8], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
+                      lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
     else:
         for f in (NEAREST, LINEAR):
             _subset_pass(blob, fblob, dims, f, ws, wt, wr, border, m, lvl0, f,
@@ -702,7 +854,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
             k += 1
     p = sf[SF_P1:SF_P1 + 4]
     sample_levels(blob, fblob, dims, imgf, ws, wt, wr, border, k,
-                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + 8],
+                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
                   sf[SF_WGT:SF_WGT + 3], vals, p, 0)
     for j in range(k):
         i = si[SI_SUB, j]
@@ -715,7 +867,7 @@ BATCH = 128
 
 
 @njit(cache=True, error_model="numpy")
-def sample_stream(blob, ip, fp, coords, derivs, out, table, lut):
+def sample_stream(blob, ip, fp, coords, derivs, out):
     """Sample a fragment stream in batches (texture_sample.sample_texture's kernel).
 
     ``ip`` int64 (IP_COUNT,) and ``fp`` float32 (FP_COUNT,) describe the
@@ -741,15 +893,15 @@ def sample_stream(blob, ip, fp, coords, derivs, out, table, lut):
         sample_unit(blob, ip[IP_TARGET], ip[IP_MIN_FILTER], ip[IP_MAG_FILTER], ip[IP_WRAP_S],
                     ip[IP_WRAP_T], ip[IP_WRAP_R], ip[IP_ANISO] != 0, ip[IP_SINGLE] != 0, border,
                     fp[FP_MIN_LOD], fp[FP_MAX_LOD], fp[FP_BIAS], fp[FP_SWITCH], fp[FP_MAX_ANISO],
-                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals, table, lut)
+                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals)
         for i in range(m):
             for c in range(4):
                 out[b0 + i, c] = res[c, i]
 
 
 @njit(cache=True, error_model="numpy")
-def lambda_kernel(target, derivs, w0, h0, d0, table, out):
+def lambda_kernel(target, derivs, w0, h0, d0, out):
     """Unbiased lambda for each fragment (exposed for tests and debugging)."""
     for i in range(derivs.shape[0]):
         out[i] = compute_lambda(target, derivs[i, 0], derivs[i, 1], derivs[i, 2], derivs[i, 3],
-                                derivs[i, 4], derivs[i, 5], w0, h0, d0, table)
+                                derivs[i, 4], derivs[i, 5], w0, h0, d0)

@@ -58,7 +58,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
-from .sample import EWA_LUT, LOG2_TABLE, SF_ROWS, SI_ROWS, TEX_1D, TEX_3D, TEX_CUBE, sample_unit
+from .sample import SF_ROWS, SI_ROWS, sample_unit
 
 BATCH = 128
 
@@ -96,7 +96,7 @@ def _scratch(tile):
     """Buffers one lane reuses for every tile and batch."""
     cover = np.empty((3, tile * tile), np.int32)          # a primitive's pixels in a tile
     pos = np.empty((3, BATCH), np.int32)                   # batch x, y, fragment number
-    zq = np.empty(BATCH, np.uint32)                        # batch 24-bit depth
+    zq = np.empty(BATCH, np.uint32)                        # batch depth, quantised
     inv = np.empty(BATCH, np.float64)                      # 1 / w at the pixel centre
     src = np.zeros((SRC_ROWS, 4, BATCH), np.float32)       # combiner sources (kernels/combine.py)
     extra = np.empty((5, BATCH), np.float32)               # secondary colour 0:4, fog coordinate 4
@@ -105,7 +105,11 @@ def _scratch(tile):
     sf = np.empty((SF_ROWS, BATCH), np.float32)
     si = np.empty((SI_ROWS, BATCH), np.int64)
     vals = np.empty((4, 8, BATCH), np.float32)             # texel taps
-    return cover, pos, zq, inv, src, extra, tc, dv, sf, si, vals
+    fxy = np.empty((2, BATCH), np.float64)                 # pixel centres
+    alive = np.empty(BATCH, np.uint8)                      # fragments not yet discarded
+    arg = np.empty((3, 4, BATCH), np.float32)              # combiner arguments
+    po = np.empty(BATCH, np.int64)                         # each fragment's plane offset
+    return cover, pos, zq, inv, src, extra, tc, dv, sf, si, vals, fxy, alive, arg, po
 
 
 # --------------------------------------------------------------------------
@@ -177,40 +181,69 @@ def _clear_covers_tile(ci, x0, y0, x1, y1):
 # --------------------------------------------------------------------------
 # Stencil and depth tests (spec 4.1.5, 4.1.6)
 # --------------------------------------------------------------------------
+# The stages below are loops over a batch's fragments with the state read
+# once per batch.  They take whole arrays and index them: helpers that take
+# arrays, called per fragment, would count references per fragment.
 
-@njit(cache=True, inline="always")
-def _stencil_depth(si, px, py, zi, depth, stencil):
-    """Stencil then depth test of one fragment, with their buffer updates; True if it passes."""
+@njit(cache=True, error_model="numpy")
+def _depth_stencil(si, m, pos, zq, alive, depth, stencil):
+    """Stencil then depth test (with their buffer updates) of the fragments still
+    alive, in order; a fragment that fails is no longer alive."""
     stencil_on = si[S_STENCIL_ON] != 0
+    depth_on = si[S_DEPTH_ON] != 0
     sref = si[S_STENCIL_REF]
     swmask = si[S_STENCIL_WMASK]
-    s = np.int64(0)
-    if stencil_on:
-        s = np.int64(stencil[py, px])
-        svmask = si[S_STENCIL_VMASK]
-        if not _compare(si[S_STENCIL_FUNC], sref & svmask, s & svmask):
-            stencil[py, px] = np.uint8(_stencil_op(si[S_STENCIL_FAIL], s, sref, swmask))
-            return False
-    if si[S_DEPTH_ON] != 0:
-        if not _compare(si[S_DEPTH_FUNC], zi, depth[py, px]):
-            if stencil_on:
-                stencil[py, px] = np.uint8(_stencil_op(si[S_STENCIL_ZFAIL], s, sref, swmask))
-            return False
-        if si[S_DEPTH_MASK] != 0:
-            depth[py, px] = zi
-    if stencil_on:
-        # Depth passed, or there is no depth test: the zpass op applies.
-        stencil[py, px] = np.uint8(_stencil_op(si[S_STENCIL_ZPASS], s, sref, swmask))
-    return True
+    svmask = si[S_STENCIL_VMASK]
+    sfunc = si[S_STENCIL_FUNC]
+    sfail = si[S_STENCIL_FAIL]
+    szfail = si[S_STENCIL_ZFAIL]
+    szpass = si[S_STENCIL_ZPASS]
+    dfunc = si[S_DEPTH_FUNC]
+    dmask = si[S_DEPTH_MASK] != 0
+    for i in range(m):
+        if alive[i] == 0:
+            continue
+        px = pos[0, i]
+        py = pos[1, i]
+        s = np.int64(0)
+        if stencil_on:
+            s = np.int64(stencil[py, px])
+            if not _compare(sfunc, sref & svmask, s & svmask):
+                stencil[py, px] = np.uint8(_stencil_op(sfail, s, sref, swmask))
+                alive[i] = 0
+                continue
+        if depth_on:
+            zi = zq[i]
+            if not _compare(dfunc, zi, depth[py, px]):
+                if stencil_on:
+                    stencil[py, px] = np.uint8(_stencil_op(szfail, s, sref, swmask))
+                alive[i] = 0
+                continue
+            if dmask:
+                depth[py, px] = zi
+        if stencil_on:
+            # Depth passed, or there is no depth test: the zpass op applies.
+            stencil[py, px] = np.uint8(_stencil_op(szpass, s, sref, swmask))
+
+
+@njit(cache=True, error_model="numpy")
+def _alpha_test(si, sfl, m, col, alive):
+    """Alpha test (spec 4.1.4) on the clamped fragment alpha."""
+    func = si[S_ALPHA_FUNC]
+    ref = sfl[F_ALPHA_REF]
+    for i in range(m):
+        if alive[i] != 0 and not _compare(func, _clamp01(col[3, i]), ref):
+            alive[i] = 0
 
 
 # --------------------------------------------------------------------------
 # Blending, colour mask, write (spec 4.1.7-4.2.2)
 # --------------------------------------------------------------------------
 
-@njit(cache=True, inline="always")
-def _write_color(si, sfl, px, py, r, g, b, a, color, colorf, has_alpha):
-    """Blend fragment colour (r, g, b, a) (already clamped) into pixel (px, py)."""
+@njit(cache=True, error_model="numpy")
+def _write_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
+    """Blend the alive fragments' colours (clamped) into the colour buffer and its
+    float shadow, under the colour mask."""
     cmask = si[S_COLOR_MASK]
     if cmask == 0:
         return
@@ -218,51 +251,86 @@ def _write_color(si, sfl, px, py, r, g, b, a, color, colorf, has_alpha):
     for k in range(4):
         if (cmask >> k) & 1:
             wmask |= np.uint32(0xFF) << np.uint32(8 * k)
-    blend_on = si[S_BLEND_ON] != 0
-    old = color[py, px]
-    # Destination colour: the float shadow (softpipe's float tile).
-    d0 = colorf[py, px, 0]
-    d1 = colorf[py, px, 1]
-    d2 = colorf[py, px, 2]
-    d3 = colorf[py, px, 3]
-    if blend_on:
-        cr = sfl[F_BLEND_COLOR]
-        cg = sfl[F_BLEND_COLOR + 1]
-        cb = sfl[F_BLEND_COLOR + 2]
-        ca = sfl[F_BLEND_COLOR + 3]
-        src_rgb = si[S_SRC_RGB]
-        dst_rgb = si[S_DST_RGB]
-        eq_rgb = si[S_EQ_RGB]
+    keep = ~wmask
+    m0 = (cmask & 1) != 0
+    m1 = (cmask & 2) != 0
+    m2 = (cmask & 4) != 0
+    m3 = (cmask & 8) != 0
+    if si[S_BLEND_ON] == 0:
+        for i in range(m):
+            if alive[i] == 0:
+                continue
+            px = pos[0, i]
+            py = pos[1, i]
+            o0 = _clamp01(col[0, i])
+            o1 = _clamp01(col[1, i])
+            o2 = _clamp01(col[2, i])
+            o3 = _clamp01(col[3, i])
+            if not has_alpha:
+                o3 = _F1                     # no alpha bits: alpha reads back as 1
+            # Colour mask (spec 4.2.2), per channel: masked channels keep dst.
+            if not m0:
+                o0 = colorf[py, px, 0]
+            if not m1:
+                o1 = colorf[py, px, 1]
+            if not m2:
+                o2 = colorf[py, px, 2]
+            if not m3:
+                o3 = colorf[py, px, 3]
+            color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
+            colorf[py, px, 0] = o0
+            colorf[py, px, 1] = o1
+            colorf[py, px, 2] = o2
+            colorf[py, px, 3] = o3
+        return
+    cr = sfl[F_BLEND_COLOR]
+    cg = sfl[F_BLEND_COLOR + 1]
+    cb = sfl[F_BLEND_COLOR + 2]
+    ca = sfl[F_BLEND_COLOR + 3]
+    src_rgb = si[S_SRC_RGB]
+    dst_rgb = si[S_DST_RGB]
+    eq_rgb = si[S_EQ_RGB]
+    src_a = si[S_SRC_ALPHA]
+    dst_a = si[S_DST_ALPHA]
+    eq_a = si[S_EQ_ALPHA]
+    for i in range(m):
+        if alive[i] == 0:
+            continue
+        px = pos[0, i]
+        py = pos[1, i]
+        r = _clamp01(col[0, i])
+        g = _clamp01(col[1, i])
+        b = _clamp01(col[2, i])
+        a = _clamp01(col[3, i])
+        # Destination colour: the float shadow (softpipe's float tile).
+        d0 = colorf[py, px, 0]
+        d1 = colorf[py, px, 1]
+        d2 = colorf[py, px, 2]
+        d3 = colorf[py, px, 3]
         o0 = _clamp01(_combine(eq_rgb, r, _rgb_factor(src_rgb, r, a, d0, d3, cr, ca),
                                d0, _rgb_factor(dst_rgb, r, a, d0, d3, cr, ca)))
         o1 = _clamp01(_combine(eq_rgb, g, _rgb_factor(src_rgb, g, a, d1, d3, cg, ca),
                                d1, _rgb_factor(dst_rgb, g, a, d1, d3, cg, ca)))
         o2 = _clamp01(_combine(eq_rgb, b, _rgb_factor(src_rgb, b, a, d2, d3, cb, ca),
                                d2, _rgb_factor(dst_rgb, b, a, d2, d3, cb, ca)))
-        o3 = _clamp01(_combine(si[S_EQ_ALPHA], a, _alpha_factor(si[S_SRC_ALPHA], a, d3, ca),
-                               d3, _alpha_factor(si[S_DST_ALPHA], a, d3, ca)))
-    else:
-        o0 = r
-        o1 = g
-        o2 = b
-        o3 = a
-    if not has_alpha:
-        o3 = _F1                     # no alpha bits: alpha reads back as 1
-    # Dithering (spec 4.1.9): softpipe does not dither; neither do we.
-    # Colour mask (spec 4.2.2), per channel: masked channels keep dst.
-    if not cmask & 1:
-        o0 = d0
-    if not cmask & 2:
-        o1 = d1
-    if not cmask & 4:
-        o2 = d2
-    if not cmask & 8:
-        o3 = d3
-    color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (old & ~wmask)
-    colorf[py, px, 0] = o0
-    colorf[py, px, 1] = o1
-    colorf[py, px, 2] = o2
-    colorf[py, px, 3] = o3
+        o3 = _clamp01(_combine(eq_a, a, _alpha_factor(src_a, a, d3, ca),
+                               d3, _alpha_factor(dst_a, a, d3, ca)))
+        if not has_alpha:
+            o3 = _F1
+        # Dithering (spec 4.1.9): softpipe does not dither; neither do we.
+        if not m0:
+            o0 = d0
+        if not m1:
+            o1 = d1
+        if not m2:
+            o2 = d2
+        if not m3:
+            o3 = d3
+        color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
+        colorf[py, px, 0] = o0
+        colorf[py, px, 1] = o1
+        colorf[py, px, 2] = o2
+        colorf[py, px, 3] = o3
 
 
 # --------------------------------------------------------------------------
@@ -314,20 +382,156 @@ def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
         dv[u, 3 + j, i] = vtl / qtl - sbl
 
 
+@njit(cache=True, error_model="numpy")
+def _centres(m, pos, fxy):
+    """Pixel centres (x + 1/2, y + 1/2) as float64, where the planes are evaluated."""
+    for i in range(m):
+        fxy[0, i] = pos[0, i] + 0.5
+        fxy[1, i] = pos[1, i] + 0.5
+
+
+@njit(cache=True, error_model="numpy")
+def _inv_w_row(planes, po, single, m, fxy, iw):
+    """1 / plane 0 (1/w) at the pixel centres, into ``iw``.  Fragment i's planes
+    start at ``po[i]``; ``single``: all at ``po[0]`` (one primitive)."""
+    if single:
+        o = po[0]
+        w0 = planes[o]
+        wx = planes[o + 1]
+        wy = planes[o + 2]
+        for i in range(m):
+            iw[i] = 1.0 / (w0 + wx * fxy[0, i] + wy * fxy[1, i])
+        return
+    for i in range(m):
+        o = po[i]
+        iw[i] = 1.0 / (planes[o] + planes[o + 1] * fxy[0, i] + planes[o + 2] * fxy[1, i])
+
+
+@njit(cache=True, error_model="numpy")
+def _depth_row(planes, po, single, m, fxy, dbits, zq):
+    """Depth (plane 1 at the pixel centre, spec 3.5.1) quantised to the buffer's bits."""
+    if single:
+        o = po[0]
+        z0 = planes[o + 3]
+        zx = planes[o + 4]
+        zy = planes[o + 5]
+        for i in range(m):
+            zq[i] = depth_to_uint(z0 + zx * fxy[0, i] + zy * fxy[1, i], dbits)
+        return
+    for i in range(m):
+        o = po[i]
+        zq[i] = depth_to_uint(planes[o + 3] + planes[o + 4] * fxy[0, i]
+                              + planes[o + 5] * fxy[1, i], dbits)
+
+
+@njit(cache=True, error_model="numpy")
+def _varying_row(planes, po, single, flat, c, m, fxy, iw, out):
+    """Varying column c at the pixel centres (spec 3.5.1: plane 2 + c over plane 0,
+    times 1/w), or its flat value, into ``out``."""
+    k = 3 * (2 + c)
+    if (flat >> c) & 1:
+        for i in range(m):
+            out[i] = np.float32(planes[po[i] + k])
+        return
+    if single:
+        b = po[0] + k
+        a0 = planes[b]
+        a1 = planes[b + 1]
+        a2 = planes[b + 2]
+        for i in range(m):
+            out[i] = np.float32((a0 + a1 * fxy[0, i] + a2 * fxy[1, i]) * iw[i])
+        return
+    for i in range(m):
+        b = po[i] + k
+        out[i] = np.float32((planes[b] + planes[b + 1] * fxy[0, i] + planes[b + 2] * fxy[1, i])
+                            * iw[i])
+
+
+@njit(cache=True, error_model="numpy")
+def _derivative_rows(planes, po, flat, c0, m, pos, hs, dvu):
+    """Per 2x2 quad (softpipe's, aligned in its y-down frame), the derivatives of
+    (s/q, t/q, r/q) of columns c0..c0+3: d/dx = bottom-right - bottom-left,
+    d/dy = top-left - bottom-left (y up), covered or not (softpipe
+    compute_gradient_*).  Fragments of one quad of one primitive share one
+    computation."""
+    cq = c0 + 3
+    last_bx = -1.0
+    last_by = -1.0
+    last_o = np.int64(-1)
+    for i in range(m):
+        px = pos[0, i]
+        ysp = hs - 1 - pos[1, i]
+        bx = (px - (px & 1)) + 0.5
+        by = (hs - 2 - (ysp - (ysp & 1))) + 0.5
+        o = po[i]
+        if bx == last_bx and by == last_by and o == last_o:
+            for c in range(6):
+                dvu[c, i] = dvu[c, i - 1]
+            continue
+        last_bx = bx
+        last_by = by
+        last_o = o
+        ibl = 1.0 / (planes[o] + planes[o + 1] * bx + planes[o + 2] * by)
+        ibr = 1.0 / (planes[o] + planes[o + 1] * (bx + 1.0) + planes[o + 2] * by)
+        itl = 1.0 / (planes[o] + planes[o + 1] * bx + planes[o + 2] * (by + 1.0))
+        bq = o + 3 * (2 + cq)
+        if (flat >> cq) & 1:
+            qbl = planes[bq]
+            qbr = qbl
+            qtl = qbl
+        else:
+            qbl = (planes[bq] + planes[bq + 1] * bx + planes[bq + 2] * by) * ibl
+            qbr = (planes[bq] + planes[bq + 1] * (bx + 1.0) + planes[bq + 2] * by) * ibr
+            qtl = (planes[bq] + planes[bq + 1] * bx + planes[bq + 2] * (by + 1.0)) * itl
+        for j in range(3):
+            c = c0 + j
+            bc = o + 3 * (2 + c)
+            if (flat >> c) & 1:
+                vbl = planes[bc]
+                vbr = vbl
+                vtl = vbl
+            else:
+                vbl = (planes[bc] + planes[bc + 1] * bx + planes[bc + 2] * by) * ibl
+                vbr = (planes[bc] + planes[bc + 1] * (bx + 1.0) + planes[bc + 2] * by) * ibr
+                vtl = (planes[bc] + planes[bc + 1] * bx + planes[bc + 2] * (by + 1.0)) * itl
+            sbl = vbl / qbl
+            dvu[j, i] = vbr / qbr - sbl
+            dvu[3 + j, i] = vtl / qtl - sbl
+
+
+@njit(cache=True, error_model="numpy")
+def _compact(m, alive, pos, po, zq, fxy):
+    """Drop the fragments that are no longer alive, keeping their order; returns the count."""
+    n = 0
+    for i in range(m):
+        if alive[i] != 0:
+            pos[0, n] = pos[0, i]
+            pos[1, n] = pos[1, i]
+            pos[2, n] = pos[2, i]
+            po[n] = po[i]
+            zq[n] = zq[i]
+            fxy[0, n] = fxy[0, i]
+            fxy[1, n] = fxy[1, i]
+            alive[n] = 1
+            n += 1
+    return n
+
+
 # --------------------------------------------------------------------------
 # One batch of fragments of one primitive
 # --------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy")
-def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
+def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
                  color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc, dv, sf,
-                 sv, vals):
-    """Shade fragments 0..m-1 of one primitive (positions ``pos``) and write them.
+                 sv, vals, fxy, alive, arg):
+    """Shade fragments 0..m-1 (positions ``pos``) of primitives of one kind and
+    state, in order, and write them.
 
-    ``o`` is the offset of the primitive's planes.  Explicit fragments
-    (FRAGMENTS: pixel rectangles) carry their depth and colour per fragment
-    (fragment number in ``pos[2]``) and take every other varying from their
-    flat planes.
+    Fragment i's planes start at ``po[i]`` (``single``: one primitive, all at
+    ``po[0]``).  Explicit fragments (FRAGMENTS: pixel rectangles) carry their
+    depth and colour per fragment (fragment number in ``pos[2]``) and take
+    every other varying from their flat planes.
     """
     fragments = kind == FRAGMENTS
     if fragments:
@@ -338,89 +542,62 @@ def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
         flat = si[S_FLAT]
     depth_on = si[S_DEPTH_ON] != 0
     tests = depth_on or si[S_STENCIL_ON] != 0
+    _centres(m, pos, fxy)
+    for i in range(m):
+        alive[i] = 1
     # Depth at the pixel centre (plane 1; spec 3.5.1: screen-linear).
     if depth_on:
-        for i in range(m):
-            if fragments:
+        if fragments:
+            for i in range(m):
                 zq[i] = depth_to_uint(frag_z[pos[2, i]], dbits)
-            else:
-                zq[i] = depth_to_uint(_ev(planes, o, 1, pos[0, i] + 0.5, pos[1, i] + 0.5), dbits)
+        else:
+            _depth_row(planes, po, single, m, fxy, dbits, zq)
     early = si[S_EARLY] != 0
     if early and tests:
-        n = 0
-        for i in range(m):
-            if _stencil_depth(si, pos[0, i], pos[1, i], zq[i], depth, stencil):
-                pos[0, n] = pos[0, i]
-                pos[1, n] = pos[1, i]
-                pos[2, n] = pos[2, i]
-                zq[n] = zq[i]
-                n += 1
-        m = n
+        _depth_stencil(si, m, pos, zq, alive, depth, stencil)
+        m = _compact(m, alive, pos, po, zq, fxy)
         if m == 0:
             return
     # Varyings (spec 3.5.1): column c is plane 2 + c over plane 0 (1/w).
-    for i in range(m):
-        cx = pos[0, i] + 0.5
-        cy = pos[1, i] + 0.5
-        if fragments:
+    if fragments:
+        for i in range(m):
             inv[i] = 1.0
             f = pos[2, i]
             for c in range(4):
                 src[ROW_PRIMARY, c, i] = frag_rgba[f, c]
-                src[ROW_PREVIOUS, c, i] = frag_rgba[f, c]
-            continue
-        iw = 1.0 / _ev(planes, o, 0, cx, cy)
-        inv[i] = iw
+    else:
+        _inv_w_row(planes, po, single, m, fxy, inv)
         for c in range(4):
-            v = _varying(planes, o, flat, _COL_COLOR + c, cx, cy, iw)
-            src[ROW_PRIMARY, c, i] = v
-            src[ROW_PREVIOUS, c, i] = v
+            _varying_row(planes, po, single, flat, _COL_COLOR + c, m, fxy, inv,
+                         src[ROW_PRIMARY, c])
+    for c in range(4):
+        for i in range(m):
+            src[ROW_PREVIOUS, c, i] = src[ROW_PRIMARY, c, i]
     nunits = si[S_NUNITS]
     color_sum = si[S_COLOR_SUM] != 0
     fog_on = si[S_FOG_ON] != 0
-    if color_sum or fog_on or nunits > 0:
-        for i in range(m):
-            cx = pos[0, i] + 0.5
-            cy = pos[1, i] + 0.5
-            iw = inv[i]
-            if color_sum:
-                for c in range(4):
-                    extra[c, i] = _varying(planes, o, flat, _COL_SECONDARY + c, cx, cy, iw)
-            if fog_on:
-                extra[4, i] = _varying(planes, o, flat, _COL_FOG, cx, cy, iw)
-            for u in range(nunits):
-                ub = S_UNIT0 + u * U_STRIDE
-                if si[ub + U_ON] != 0:
-                    col0 = si[ub + U_COLUMN]
-                    for c in range(4):
-                        tc[u, c, i] = _varying(planes, o, flat, col0 + c, cx, cy, iw)
-    # Texture-coordinate derivatives per 2x2 quad, for units that need a level of detail.
+    if color_sum:
+        for c in range(4):
+            _varying_row(planes, po, single, flat, _COL_SECONDARY + c, m, fxy, inv, extra[c])
+    if fog_on:
+        _varying_row(planes, po, single, flat, _COL_FOG, m, fxy, inv, extra[4])
     for u in range(nunits):
         ub = S_UNIT0 + u * U_STRIDE
-        if si[ub + U_ON] == 0 or si[ub + U_SINGLE] != 0:
+        if si[ub + U_ON] == 0:
             continue
-        if fragments:
-            # A pixel rectangle has constant coordinates: lambda is -inf
-            # (magnification, spec 3.8.8).
-            for c in range(6):
-                for i in range(m):
-                    dv[u, c, i] = _F0
-            continue
-        c0 = si[ub + U_COLUMN]
-        last_bx = -1.0
-        last_by = -1.0
-        for i in range(m):
-            px = pos[0, i]
-            ysp = hs - 1 - pos[1, i]
-            bx = (px - (px & 1)) + 0.5
-            by = (hs - 2 - (ysp - (ysp & 1))) + 0.5
-            if bx == last_bx and by == last_by:
+        col0 = si[ub + U_COLUMN]
+        for c in range(4):
+            _varying_row(planes, po, single, flat, col0 + c, m, fxy, inv, tc[u, c])
+        # Texture-coordinate derivatives per 2x2 quad, when a level of detail is needed.
+        if si[ub + U_SINGLE] == 0:
+            if fragments:
+                # A pixel rectangle has constant coordinates: lambda is -inf
+                # (magnification, spec 3.8.8).
                 for c in range(6):
-                    dv[u, c, i] = dv[u, c, i - 1]
-                continue
-            _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i)
-            last_bx = bx
-            last_by = by
+                    for i in range(m):
+                        dv[u, c, i] = _F0
+            else:
+                _derivative_rows(planes, po, flat, col0, m, pos, hs, dv[u])
     # Texturing (spec 3.8): every unit's texel first (TEXTUREn may name any
     # unit), then the combiners in unit order.
     for u in range(nunits):
@@ -434,10 +611,10 @@ def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
                     sfl[fb + FU_BORDER:fb + FU_BORDER + 4], sfl[fb + FU_MIN_LOD],
                     sfl[fb + FU_MAX_LOD], sfl[fb + FU_BIAS], sfl[fb + FU_SWITCH],
                     sfl[fb + FU_MAX_ANISO], m, tc[u, 0], tc[u, 1], tc[u, 2], tc[u, 3], dv[u],
-                    src[ROW_TEXTURE0 + u], sf, sv, vals, LOG2_TABLE, EWA_LUT)
+                    src[ROW_TEXTURE0 + u], sf, sv, vals)
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
-            _combine_unit(si, sfl, u, nunits, m, src)
+            _combine_unit(si, sfl, u, nunits, m, src, arg)
     col = src[ROW_PREVIOUS]
     if color_sum:
         # Colour sum (spec 3.9): primary + secondary RGB, capped at 1; alpha unchanged.
@@ -450,52 +627,49 @@ def _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
     if fog_on:
         _fog(si[S_FOG_MODE], sfl, m, extra[4], col)
     # Alpha test (spec 4.1.4), the tests that could not run early, then the write.
-    alpha_on = si[S_ALPHA_ON] != 0
-    alpha_func = si[S_ALPHA_FUNC]
-    alpha_ref = sfl[F_ALPHA_REF]
-    late = tests and not early
-    for i in range(m):
-        a = _clamp01(col[3, i])
-        if alpha_on and not _compare(alpha_func, a, alpha_ref):
-            continue
-        px = pos[0, i]
-        py = pos[1, i]
-        if late and not _stencil_depth(si, px, py, zq[i], depth, stencil):
-            continue
-        _write_color(si, sfl, px, py, _clamp01(col[0, i]), _clamp01(col[1, i]),
-                     _clamp01(col[2, i]), a, color, colorf, has_alpha)
+    if si[S_ALPHA_ON] != 0:
+        _alpha_test(si, sfl, m, col, alive)
+    if tests and not early:
+        _depth_stencil(si, m, pos, zq, alive, depth, stencil)
+    _write_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha)
+
+
+@njit(cache=True, inline="always")
+def _source_row(si, u, nunits, code):
+    """The row of the combiner's source buffer that argument source ``code`` names."""
+    if code == SRC_PREVIOUS:
+        return ROW_PREVIOUS
+    if code == SRC_PRIMARY:
+        return ROW_PRIMARY
+    if code == SRC_CONSTANT:
+        return ROW_CONSTANT
+    n_unit = u if code == SRC_TEXTURE else code - SRC_TEXTURE0
+    if n_unit < nunits and si[S_UNIT0 + n_unit * U_STRIDE + U_ON] != 0:
+        return ROW_TEXTURE0 + n_unit
+    return ROW_ZERO       # a unit without texels reads (0, 0, 0, 0), as Mesa
 
 
 @njit(cache=True, error_model="numpy")
-def _combine_unit(si, sfl, u, nunits, m, src):
+def _combine_unit(si, sfl, u, nunits, m, src, arg):
     """Resolve unit u's six argument sources to rows of ``src``, then combine (3.8.13)."""
     ub = S_UNIT0 + u * U_STRIDE
     fb = F_UNIT0 + u * FU_STRIDE
-    rows = np.empty(6, np.int64)
-    constant = False
-    for j in range(6):
-        code = si[ub + U_RGB_SRC + j] if j < 3 else si[ub + U_ALPHA_SRC + j - 3]
-        if code == SRC_PREVIOUS:
-            row = ROW_PREVIOUS
-        elif code == SRC_PRIMARY:
-            row = ROW_PRIMARY
-        elif code == SRC_CONSTANT:
-            row = ROW_CONSTANT
-            constant = True
-        else:
-            n_unit = u if code == SRC_TEXTURE else code - SRC_TEXTURE0
-            row = ROW_ZERO       # a unit without texels reads (0, 0, 0, 0), as Mesa
-            if n_unit < nunits and si[S_UNIT0 + n_unit * U_STRIDE + U_ON] != 0:
-                row = ROW_TEXTURE0 + n_unit
-        rows[j] = row
-    if constant:
+    r0 = _source_row(si, u, nunits, si[ub + U_RGB_SRC])
+    r1 = _source_row(si, u, nunits, si[ub + U_RGB_SRC + 1])
+    r2 = _source_row(si, u, nunits, si[ub + U_RGB_SRC + 2])
+    s0 = _source_row(si, u, nunits, si[ub + U_ALPHA_SRC])
+    s1 = _source_row(si, u, nunits, si[ub + U_ALPHA_SRC + 1])
+    s2 = _source_row(si, u, nunits, si[ub + U_ALPHA_SRC + 2])
+    if (r0 == ROW_CONSTANT or r1 == ROW_CONSTANT or r2 == ROW_CONSTANT or s0 == ROW_CONSTANT
+            or s1 == ROW_CONSTANT or s2 == ROW_CONSTANT):
         for c in range(4):
             e = sfl[fb + FU_ENV + c]
             for i in range(m):
                 src[ROW_CONSTANT, c, i] = e
     combine_unit(m, si[ub + U_RGB_FUNC], si[ub + U_ALPHA_FUNC],
-                 si[ub + U_RGB_OP:ub + U_RGB_OP + 3], si[ub + U_ALPHA_OP:ub + U_ALPHA_OP + 3],
-                 rows[0:3], rows[3:6], sfl[fb + FU_RGB_SCALE], sfl[fb + FU_ALPHA_SCALE], src)
+                 si[ub + U_RGB_OP], si[ub + U_RGB_OP + 1], si[ub + U_RGB_OP + 2],
+                 si[ub + U_ALPHA_OP], si[ub + U_ALPHA_OP + 1], si[ub + U_ALPHA_OP + 2],
+                 r0, r1, r2, s0, s1, s2, sfl[fb + FU_RGB_SCALE], sfl[fb + FU_ALPHA_SCALE], src, arg)
 
 
 @njit(cache=True, error_model="numpy")
@@ -505,6 +679,9 @@ def _fog(mode, sfl, m, fogc, col):
     p1 = sfl[F_FOG + 1]
     p2 = sfl[F_FOG + 2]
     p3 = sfl[F_FOG + 3]
+    f0 = sfl[F_FOG_COLOR]
+    f1 = sfl[F_FOG_COLOR + 1]
+    f2 = sfl[F_FOG_COLOR + 2]
     for i in range(m):
         c = fogc[i]
         if mode == _FOG_LINEAR:
@@ -521,8 +698,9 @@ def _fog(mode, sfl, m, fogc, col):
         else:
             f = _F0
         g = _F1 - f
-        for k in range(3):
-            col[k, i] = col[k, i] * f + sfl[F_FOG_COLOR + k] * g
+        col[0, i] = col[0, i] * f + f0 * g
+        col[1, i] = col[1, i] * f + f1 * g
+        col[2, i] = col[2, i] * f + f2 * g
 
 
 # --------------------------------------------------------------------------
@@ -558,12 +736,18 @@ def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
 
 @njit(cache=True, error_model="numpy")
 def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
-    """Run tile ``t``'s bin in order: clears and primitives."""
+    """Run tile ``t``'s bin in order: clears and primitives.
+
+    The covered pixels of consecutive primitives of one kind and state are
+    shaded together, in batches of up to BATCH fragments in submission
+    order, so small primitives share a batch's fixed costs (the stages keep
+    fragment order, which is all GL's ordering needs: spec 4.1).
+    """
     (bin_start, bin_items, prim_kind, prim_state, prim_geom, prim_info, planes,
      frag_xy, frag_z, frag_rgba, clear_i, clear_f) = scene_t
     state_i, state_f = state_t
     color, colorf, depth, stencil, shadow_ok, cfg = fb_t
-    cover, pos, zq, inv, src, extra, tc, dv, sf, sv, vals = scratch
+    cover, pos, zq, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, po = scratch
     width = cfg[CFG_W]
     hs = cfg[CFG_H]
     tsize = cfg[CFG_TILE]
@@ -577,9 +761,22 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
     x1 = min(x0 + tsize, width)
     y1 = hs - ty * tsize
     y0 = max(y1 - tsize, 0)
-    for item in range(bin_start[t], bin_start[t + 1]):
-        p = bin_items[item]
-        kind = prim_kind[p]
+    m = 0                          # fragments waiting in the batch
+    batch_kind = np.int64(-1)
+    batch_state = np.int64(-1)
+    for item in range(bin_start[t], bin_start[t + 1] + 1):
+        last = item == bin_start[t + 1]
+        p = bin_items[item] if not last else np.int64(0)
+        kind = prim_kind[p] if not last else np.int64(CLEAR)
+        sidx = prim_state[p] if not last else np.int64(-1)
+        if m and (last or kind != batch_kind or sidx != batch_state):
+            _shade_batch(batch_kind, po, _single(po, m), state_i[batch_state],
+                         state_f[batch_state], m, pos, zq, planes, frag_z, frag_rgba, tex,
+                         color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra,
+                         tc, dv, sf, sv, vals, fxy, alive, arg)
+            m = 0
+        if last:
+            break
         if kind == CLEAR:
             ci = clear_i[prim_info[p, I_PLANES]]
             if shadow_ok[t] == 0 and ci[C_COLOR] != 0:
@@ -591,7 +788,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
             _clear(ci, clear_f[prim_info[p, I_PLANES]], color, colorf, depth, stencil,
                    has_alpha, x0, y0, x1, y1)
             continue
-        si = state_i[prim_state[p]]
+        si = state_i[sidx]
         bx0 = max(x0, si[S_X0])
         by0 = max(y0, si[S_Y0])
         bx1 = min(x1, si[S_X1])
@@ -601,29 +798,45 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
         if shadow_ok[t] == 0:
             _load_shadow(color, colorf, x0, y0, x1, y1)
             shadow_ok[t] = 1
-        sfl = state_f[prim_state[p]]
         o = prim_info[p, I_PLANES]
         if kind == FRAGMENTS:
             # Explicit fragments may repeat a pixel: batches keep their order.
             f = prim_info[p, I_FIRST]
             end = f + prim_info[p, I_COUNT]
             while f < end:
-                m, f = _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos)
-                if m:
-                    _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
-                                 color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra,
-                                 tc, dv, sf, sv, vals)
+                n, f = _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos)
+                if n:
+                    for i in range(n):
+                        po[i] = o
+                    _shade_batch(kind, po, True, si, state_f[sidx], n, pos, zq, planes, frag_z,
+                                 frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha,
+                                 dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg)
             continue
         n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
-        for b0 in range(0, n, BATCH):
-            m = min(BATCH, n - b0)
-            for i in range(m):
-                pos[0, i] = cover[0, b0 + i]
-                pos[1, i] = cover[1, b0 + i]
-                pos[2, i] = cover[2, b0 + i]
-            _shade_batch(kind, o, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
-                         color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc,
-                         dv, sf, sv, vals)
+        batch_kind = kind
+        batch_state = sidx
+        b0 = 0
+        while b0 < n:
+            take = min(BATCH - m, n - b0)
+            for i in range(take):
+                pos[0, m + i] = cover[0, b0 + i]
+                pos[1, m + i] = cover[1, b0 + i]
+                pos[2, m + i] = 0
+                po[m + i] = o
+            m += take
+            b0 += take
+            if m == BATCH:
+                _shade_batch(kind, po, _single(po, m), si, state_f[sidx], m, pos, zq, planes,
+                             frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs,
+                             has_alpha, dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy,
+                             alive, arg)
+                m = 0
+
+
+@njit(cache=True, inline="always")
+def _single(po, m):
+    """Whether the batch's fragments all come from one primitive."""
+    return po[0] == po[m - 1]
 
 
 @njit(cache=True, error_model="numpy")
