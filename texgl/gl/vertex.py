@@ -216,26 +216,26 @@ for _s in ("f", "d"):
 def _fast_vertex(slow, n):
     tls = C._tls
     if n == 2:
-        def vertex(x, y):
+        def vertex(*args, **kw):
             ctx = tls.ctx
-            if ctx is None or lists._ACTIVE:
-                return slow(x, y)
+            if ctx is None or lists._ACTIVE or kw or len(args) != 2:
+                return slow(*args, **kw)
             try:
-                position = (float(x), float(y), 0.0, 1.0)
+                position = (float(args[0]), float(args[1]), 0.0, 1.0)
             except Exception:
-                return slow(x, y)
+                return slow(*args)
             st = ctx.state
             if st.batch is not None:
                 st.batch.add(position, st.current.short_record())
     else:
-        def vertex(x, y, z):
+        def vertex(*args, **kw):
             ctx = tls.ctx
-            if ctx is None or lists._ACTIVE:
-                return slow(x, y, z)
+            if ctx is None or lists._ACTIVE or kw or len(args) != 3:
+                return slow(*args, **kw)
             try:
-                position = (float(x), float(y), float(z), 1.0)
+                position = (float(args[0]), float(args[1]), float(args[2]), 1.0)
             except Exception:
-                return slow(x, y, z)
+                return slow(*args)
             st = ctx.state
             if st.batch is not None:
                 st.batch.add(position, st.current.short_record())
@@ -245,14 +245,14 @@ def _fast_vertex(slow, n):
 def _fast_texcoord2(slow):
     tls = C._tls
 
-    def texcoord(s, t):
+    def texcoord(*args, **kw):
         ctx = tls.ctx
-        if ctx is None or lists._ACTIVE:
-            return slow(s, t)
+        if ctx is None or lists._ACTIVE or kw or len(args) != 2:
+            return slow(*args, **kw)
         try:
-            value = (float(s), float(t), 0.0, 1.0)
+            value = (float(args[0]), float(args[1]), 0.0, 1.0)
         except Exception:
-            return slow(s, t)
+            return slow(*args)
         cur = ctx.state.current
         cur.texcoords[0] = value
         cur._record = None
@@ -264,26 +264,26 @@ def _fast_attribute(slow, n, attr, pad):
     their values unchanged (spec 2.7: only integer forms are normalised)."""
     tls = C._tls
     if n == 3:
-        def attribute(a, b, c):
+        def attribute(*args, **kw):
             ctx = tls.ctx
-            if ctx is None or lists._ACTIVE:
-                return slow(a, b, c)
+            if ctx is None or lists._ACTIVE or kw or len(args) != 3:
+                return slow(*args, **kw)
             try:
-                value = (float(a), float(b), float(c)) + pad
+                value = (float(args[0]), float(args[1]), float(args[2])) + pad
             except Exception:
-                return slow(a, b, c)
+                return slow(*args)
             cur = ctx.state.current
             setattr(cur, attr, value)
             cur._record = None
     else:
-        def attribute(a, b, c, d):
+        def attribute(*args, **kw):
             ctx = tls.ctx
-            if ctx is None or lists._ACTIVE:
-                return slow(a, b, c, d)
+            if ctx is None or lists._ACTIVE or kw or len(args) != 4:
+                return slow(*args, **kw)
             try:
-                value = (float(a), float(b), float(c), float(d))
+                value = (float(args[0]), float(args[1]), float(args[2]), float(args[3]))
             except Exception:
-                return slow(a, b, c, d)
+                return slow(*args)
             cur = ctx.state.current
             cur.color = value
             cur._record = None

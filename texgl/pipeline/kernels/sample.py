@@ -121,11 +121,8 @@ def _log2(x):
 
 @njit(cache=True, inline="always")
 def _ifloor(x):
-    # floor without a libm call; exact for |x| < 2**31.
-    i = int(x)
-    if x < i:
-        i -= 1
-    return i
+    # floor(x) as an integer (exact for |x| < 2**63; the loops vectorize it).
+    return np.int64(np.floor(x))
 
 
 @njit(cache=True, inline="always")
@@ -295,8 +292,32 @@ def wrap_linear(s, size, mode):
 
 
 @njit(cache=True, error_model="numpy")
-def wrap_nearest_axis(mode, coord, n, size, out):
-    """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n."""
+def wrap_nearest_axis(mode, coord, n, size, uniform, out):
+    """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n; ``uniform``:
+    every size[i] is size[0] (one level), which lets the loops vectorize."""
+    if uniform:
+        sz = size[0]
+        if mode == REPEAT and (sz & (sz - 1)) == 0:
+            fsize = np.float32(sz)
+            mask = sz - 1
+            for i in range(n):
+                out[i] = _ifloor(coord[i] * fsize) & mask
+        elif mode == REPEAT:
+            for i in range(n):
+                out[i] = _wn_repeat(coord[i], sz)
+        elif mode == CLAMP:
+            for i in range(n):
+                out[i] = _wn_clamp(coord[i], sz)
+        elif mode == CLAMP_TO_EDGE:
+            for i in range(n):
+                out[i] = _wn_clamp_to_edge(coord[i], sz)
+        elif mode == CLAMP_TO_BORDER:
+            for i in range(n):
+                out[i] = _wn_clamp_to_border(coord[i], sz)
+        else:
+            for i in range(n):
+                out[i] = _wn_mirrored_repeat(coord[i], sz)
+        return
     if mode == REPEAT:
         for i in range(n):
             out[i] = _wn_repeat(coord[i], size[i])
@@ -315,8 +336,37 @@ def wrap_nearest_axis(mode, coord, n, size, out):
 
 
 @njit(cache=True, error_model="numpy")
-def wrap_linear_axis(mode, coord, n, size, i0, i1, weight):
-    """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n."""
+def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
+    """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n;
+    ``uniform`` as in :func:`wrap_nearest_axis`."""
+    if uniform:
+        sz = size[0]
+        if mode == REPEAT and (sz & (sz - 1)) == 0:
+            fsize = np.float32(sz)
+            mask = sz - 1
+            for i in range(n):
+                u = coord[i] * fsize - _FHALF
+                f = np.floor(u)
+                a = np.int64(f) & mask
+                i0[i] = a
+                i1[i] = (a + 1) & mask
+                weight[i] = u - f
+        elif mode == REPEAT:
+            for i in range(n):
+                i0[i], i1[i], weight[i] = _wl_repeat(coord[i], sz)
+        elif mode == CLAMP:
+            for i in range(n):
+                i0[i], i1[i], weight[i] = _wl_clamp(coord[i], sz)
+        elif mode == CLAMP_TO_EDGE:
+            for i in range(n):
+                i0[i], i1[i], weight[i] = _wl_clamp_to_edge(coord[i], sz)
+        elif mode == CLAMP_TO_BORDER:
+            for i in range(n):
+                i0[i], i1[i], weight[i] = _wl_clamp_to_border(coord[i], sz)
+        else:
+            for i in range(n):
+                i0[i], i1[i], weight[i] = _wl_mirrored_repeat(coord[i], sz)
+        return
     if mode == REPEAT:
         for i in range(n):
             i0[i], i1[i], weight[i] = _wl_repeat(coord[i], size[i])
@@ -500,14 +550,20 @@ TAP_ROWS = 18
 
 @njit(cache=True, error_model="numpy")
 def _level_rows(blob, n, lvl, taps):
-    """Each fragment's level (offset, width, height, depth) into taps[TAP_OFF:TAP_D+1]."""
+    """Each fragment's level (offset, width, height, depth) into taps[TAP_OFF:TAP_D+1];
+    returns whether they are all one level."""
     base = np.int64(blob[TB_LEVELS])
+    uniform = True
+    l0 = lvl[0]
     for i in range(n):
+        if lvl[i] != l0:
+            uniform = False
         k = base + 4 * lvl[i]
         taps[TAP_OFF, i] = np.int64(blob[k])
         taps[TAP_W, i] = np.int64(blob[k + 1])
         taps[TAP_H, i] = np.int64(blob[k + 2])
         taps[TAP_D, i] = np.int64(blob[k + 3])
+    return uniform
 
 
 @njit(cache=True, error_model="numpy")
@@ -540,24 +596,24 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
     (TAP_ROWS, B), ``wgt`` float32 (3, B) and ``vals`` float32 (4, 8, B) are
     scratch.
     """
-    _level_rows(blob, n, lvl, taps)
+    uniform = _level_rows(blob, n, lvl, taps)
     if filt == NEAREST:
-        wrap_nearest_axis(ws, s, n, taps[TAP_W], taps[TAP_X0])
+        wrap_nearest_axis(ws, s, n, taps[TAP_W], uniform, taps[TAP_X0])
         if dims >= 2:
-            wrap_nearest_axis(wt, t, n, taps[TAP_H], taps[TAP_Y0])
+            wrap_nearest_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0])
         if dims == 3:
-            wrap_nearest_axis(wr, r, n, taps[TAP_D], taps[TAP_Z0])
+            wrap_nearest_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0])
         _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
         _gather(blob, fblob, 1, n, taps, vals, border)
         for c in range(4):
             for i in range(n):
                 out[c, o + i] = vals[c, 0, i]
         return
-    wrap_linear_axis(ws, s, n, taps[TAP_W], taps[TAP_X0], taps[TAP_X1], wgt[0])
+    wrap_linear_axis(ws, s, n, taps[TAP_W], uniform, taps[TAP_X0], taps[TAP_X1], wgt[0])
     if dims >= 2:
-        wrap_linear_axis(wt, t, n, taps[TAP_H], taps[TAP_Y0], taps[TAP_Y1], wgt[1])
+        wrap_linear_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0], taps[TAP_Y1], wgt[1])
     if dims == 3:
-        wrap_linear_axis(wr, r, n, taps[TAP_D], taps[TAP_Z0], taps[TAP_Z1], wgt[2])
+        wrap_linear_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0], taps[TAP_Z1], wgt[2])
     _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
     _tap_rows(dims, n, TAP_X1, TAP_Y0, TAP_Z0, taps, 1)
     ntaps = 2

@@ -60,7 +60,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
 from .raster import line_cover, point_cover, tri_cover
 from .sample import SF_ROWS, SI_ROWS, sample_unit
 
-BATCH = 128
+BATCH = 256
 
 # framebuffer config (fb_t[5]): width, height, tile size, tiles across, tiles down, flags,
 # depth bits
@@ -109,7 +109,8 @@ def _scratch(tile):
     alive = np.empty(BATCH, np.uint8)                      # fragments not yet discarded
     arg = np.empty((3, 4, BATCH), np.float32)              # combiner arguments
     po = np.empty(BATCH, np.int64)                         # each fragment's plane offset
-    return cover, pos, zq, inv, src, extra, tc, dv, sf, si, vals, fxy, alive, arg, po
+    words = np.empty(BATCH, np.uint32)                     # packed colours to write
+    return cover, pos, zq, inv, src, extra, tc, dv, sf, si, vals, fxy, alive, arg, po, words
 
 
 # --------------------------------------------------------------------------
@@ -145,18 +146,27 @@ def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, x0, y0, x1, y1):
         v0, v1, v2, v3 = cf[0], cf[1], cf[2], cf[3]
         if not has_alpha:
             v3 = _F1
-        for y in range(cy0, cy1):
-            for x in range(cx0, cx1):
-                color[y, x] = (color[y, x] & keep) | word
-                # softpipe's tile holds the exact clear colour until flushed.
-                if cmask & 1:
+        # softpipe's tile holds the exact clear colour until flushed.
+        if cmask == 15:
+            for y in range(cy0, cy1):
+                for x in range(cx0, cx1):
+                    color[y, x] = word
                     colorf[y, x, 0] = v0
-                if cmask & 2:
                     colorf[y, x, 1] = v1
-                if cmask & 4:
                     colorf[y, x, 2] = v2
-                if cmask & 8:
                     colorf[y, x, 3] = v3
+        else:
+            for y in range(cy0, cy1):
+                for x in range(cx0, cx1):
+                    color[y, x] = (color[y, x] & keep) | word
+                    if cmask & 1:
+                        colorf[y, x, 0] = v0
+                    if cmask & 2:
+                        colorf[y, x, 1] = v1
+                    if cmask & 4:
+                        colorf[y, x, 2] = v2
+                    if cmask & 8:
+                        colorf[y, x, 3] = v3
     if ci[C_DEPTH] != 0:
         dvalue = np.uint32(ci[C_DEPTH_VALUE])
         for y in range(cy0, cy1):
@@ -241,11 +251,33 @@ def _alpha_test(si, sfl, m, col, alive):
 # --------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy")
-def _write_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
+def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha):
     """Blend the alive fragments' colours (clamped) into the colour buffer and its
     float shadow, under the colour mask."""
     cmask = si[S_COLOR_MASK]
     if cmask == 0:
+        return
+    if si[S_BLEND_ON] == 0 and cmask == 15:
+        # The common case in two loops: clamp and pack (vectorizes), then store.
+        for i in range(m):
+            o0 = _clamp01(col[0, i])
+            o1 = _clamp01(col[1, i])
+            o2 = _clamp01(col[2, i])
+            o3 = _clamp01(col[3, i]) if has_alpha else _F1
+            col[0, i] = o0
+            col[1, i] = o1
+            col[2, i] = o2
+            col[3, i] = o3
+            words[i] = _pack4(o0, o1, o2, o3)
+        for i in range(m):
+            if alive[i] != 0:
+                px = pos[0, i]
+                py = pos[1, i]
+                color[py, px] = words[i]
+                colorf[py, px, 0] = col[0, i]
+                colorf[py, px, 1] = col[1, i]
+                colorf[py, px, 2] = col[2, i]
+                colorf[py, px, 3] = col[3, i]
         return
     wmask = np.uint32(0)
     for k in range(4):
@@ -524,7 +556,7 @@ def _compact(m, alive, pos, po, zq, fxy):
 @njit(cache=True, error_model="numpy")
 def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
                  color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc, dv, sf,
-                 sv, vals, fxy, alive, arg):
+                 sv, vals, fxy, alive, arg, words):
     """Shade fragments 0..m-1 (positions ``pos``) of primitives of one kind and
     state, in order, and write them.
 
@@ -631,7 +663,7 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         _alpha_test(si, sfl, m, col, alive)
     if tests and not early:
         _depth_stencil(si, m, pos, zq, alive, depth, stencil)
-    _write_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha)
+    _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha)
 
 
 @njit(cache=True, inline="always")
@@ -747,7 +779,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
      frag_xy, frag_z, frag_rgba, clear_i, clear_f) = scene_t
     state_i, state_f = state_t
     color, colorf, depth, stencil, shadow_ok, cfg = fb_t
-    cover, pos, zq, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, po = scratch
+    cover, pos, zq, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, po, words = scratch
     width = cfg[CFG_W]
     hs = cfg[CFG_H]
     tsize = cfg[CFG_TILE]
@@ -773,7 +805,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
             _shade_batch(batch_kind, po, _single(po, m), state_i[batch_state],
                          state_f[batch_state], m, pos, zq, planes, frag_z, frag_rgba, tex,
                          color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra,
-                         tc, dv, sf, sv, vals, fxy, alive, arg)
+                         tc, dv, sf, sv, vals, fxy, alive, arg, words)
             m = 0
         if last:
             break
@@ -810,7 +842,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
                         po[i] = o
                     _shade_batch(kind, po, True, si, state_f[sidx], n, pos, zq, planes, frag_z,
                                  frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha,
-                                 dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg)
+                                 dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words)
             continue
         n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
         batch_kind = kind
@@ -829,7 +861,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
                 _shade_batch(kind, po, _single(po, m), si, state_f[sidx], m, pos, zq, planes,
                              frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs,
                              has_alpha, dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy,
-                             alive, arg)
+                             alive, arg, words)
                 m = 0
 
 
