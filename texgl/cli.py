@@ -2,15 +2,24 @@
 
 ::
 
-    texgl list [--tag TAG]            scene names (with size, tags, description)
-    texgl render SCENE -o out.png     render one registry scene on texgl
-    texgl gallery OUT/ [SCENE ...]    PNGs + index.html of the gallery scenes
-    texgl run prog.py [args ...]      run a legacy PyOpenGL program on texgl
-    texgl cache --info | --clear      show or empty texgl's cache directory
+    texgl --version
+    texgl list [--tag TAG] [-v]             scene names (with size, tags, description)
+    texgl render SCENE [--size WxH] [-o out.png] [--scale N]
+    texgl gallery OUT/ [SCENE ...]          PNGs + index.html of the gallery scenes
+    texgl run [--frames N] [--fps F] [--size WxH] [--keys SPEC] [--output PATH] prog.py [args]
+    texgl view [--size WxH] prog.py [args]  the same program in a Tk window
+    texgl cache --info | --clear            show or empty texgl's cache directory
 
-``texgl run`` redirects ``import OpenGL``, ``OpenGL.GL``, ``OpenGL.GLU`` and
-``OpenGL.GLUT`` to texgl's modules with a meta-path finder, then runs the file
-as ``__main__`` (runpy), with ``sys.argv = [prog.py, args...]``.
+``texgl run`` and ``texgl view`` redirect ``import OpenGL``, ``OpenGL.GL``,
+``OpenGL.GLU`` and ``OpenGL.GLUT`` to texgl's modules with a meta-path finder,
+then run the file as ``__main__``, with ``sys.argv = [prog.py, args...]``.
+Scripted input, outputs and the run settings are in :mod:`texgl.glut.input`,
+:mod:`texgl.glut.recording` and :mod:`texgl.glut.runconfig`; the window in
+:mod:`texgl.glut.tkview`.
+
+Mistakes (a bad scene name, size, file, option value or program) are one line
+on stderr and exit status 2 (1 when the program itself fails), never a
+traceback.
 """
 
 from __future__ import annotations
@@ -21,11 +30,10 @@ import importlib
 import importlib.abc
 import importlib.machinery
 import os
-import runpy
 import sys
 import types
 
-__all__ = ["main", "install_opengl_redirect", "REDIRECTS"]
+__all__ = ["main", "build_parser", "install_opengl_redirect", "REDIRECTS", "CLIError"]
 
 #: PyOpenGL module name -> texgl module name.
 REDIRECTS = {
@@ -205,8 +213,23 @@ def opengl_redirect():
         config.ERROR_CHECKING = saved_checking
 
 
+class CLIError(Exception):
+    """A user mistake on the command line: printed as one line, exit status 2."""
+
+    def __init__(self, message: str, status: int = 2):
+        super().__init__(message)
+        self.status = status
+
+
 def _cmd_list(args) -> int:
     from .scenes import REGISTRY
+    tags = {t for sc in REGISTRY.values() for t in sc.tags}
+    if args.tag and args.tag not in tags:
+        from .scenes import suggest
+        close = suggest(args.tag, sorted(tags))
+        hint = f"did you mean {' or '.join(repr(c) for c in close)}?" if close else \
+            f"tags: {', '.join(sorted(tags))}"
+        raise CLIError(f"no scene has the tag {args.tag!r}; {hint}")
     for sc in REGISTRY.values():
         if args.tag and args.tag not in sc.tags:
             continue
@@ -218,19 +241,53 @@ def _cmd_list(args) -> int:
     return 0
 
 
+def _size_arg(text: str) -> tuple:
+    """argparse type for WxH."""
+    from .glut.runconfig import RunSettingsError, parse_size
+    try:
+        return parse_size(text, "size")
+    except RunSettingsError as e:
+        raise argparse.ArgumentTypeError(str(e).removeprefix("size: ")) from None
+
+
+def _scale_arg(text: str) -> int:
+    """argparse type for --scale: an integer 1..64."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer (expected 1..64)") from None
+    if not 1 <= n <= 64:
+        raise argparse.ArgumentTypeError(f"{n}: the scale factor must be 1..64 "
+                                         "(1 keeps the size)")
+    return n
+
+
+def _image_output(path: str, what: str) -> str:
+    """Check a PNG output path before any work is done."""
+    if not path.lower().endswith(".png"):
+        raise CLIError(f"{what} {path!r}: texgl writes PNG files; name it {os.path.splitext(path)[0]}.png")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise CLIError(f"{what} {path!r}: the directory {folder} does not exist")
+    return path
+
+
 def _cmd_render(args) -> int:
     import numpy as np
     from PIL import Image
 
     from .scenes import get, render_texgl
     sc = get(args.scene)
-    img = np.asarray(render_texgl(sc), np.uint8)
-    out = args.output or f"{sc.name}.png"
+    out = _image_output(args.output or f"{sc.name}.png", "--output")
+    img = np.asarray(render_texgl(sc, size=args.size), np.uint8)
+    h, w = img.shape[:2]
+    pic = Image.fromarray(img, "RGBA")
     if args.scale > 1:
-        Image.fromarray(img, "RGBA").resize((sc.width * args.scale, sc.height * args.scale),
-                                            Image.NEAREST).save(out)
-    else:
-        Image.fromarray(img, "RGBA").save(out)
+        pic = pic.resize((w * args.scale, h * args.scale), Image.NEAREST)
+    try:
+        pic.save(out)
+    except OSError as e:
+        raise CLIError(f"cannot write {out}: {e.strerror or e}") from None
     print(out)
     return 0
 
@@ -245,25 +302,172 @@ def _cmd_gallery(args) -> int:
     return 0
 
 
-def _cmd_run(args) -> int:
-    prog = os.path.abspath(args.program)
-    if not os.path.isfile(prog):
-        print(f"texgl run: no such file: {args.program}", file=sys.stderr)
-        return 2
+def _program_path(path: str) -> str:
+    """The program file, checked: exists, is a file, is Python source."""
+    prog = os.path.abspath(path)
+    if not os.path.exists(prog):
+        folder = os.path.dirname(prog)
+        hint = ""
+        if os.path.isdir(folder):
+            from .scenes import suggest
+            close = suggest(os.path.basename(prog), [f for f in os.listdir(folder) if f.endswith(".py")])
+            if close:
+                hint = f"; did you mean {' or '.join(repr(c) for c in close)}?"
+        raise CLIError(f"no such file: {path}{hint}")
+    if os.path.isdir(prog):
+        pys = sorted(f for f in os.listdir(prog) if f.endswith(".py"))[:3]
+        hint = f" (e.g. {os.path.join(path, pys[0])})" if pys else ""
+        raise CLIError(f"{path} is a directory: give the program's .py file{hint}")
+    return prog
+
+
+def _compile_program(prog: str, shown: str):
+    try:
+        with open(prog, "rb") as f:
+            source = f.read()
+    except OSError as e:
+        raise CLIError(f"cannot read {shown}: {e.strerror or e}") from None
+    if b"\0" in source[:4096]:
+        raise CLIError(f"{shown} is not a Python program (it is a binary file)")
+    try:
+        return compile(source, prog, "exec", dont_inherit=True)
+    except SyntaxError as e:
+        raise CLIError(f"{shown} is not valid Python: {e.msg} (line {e.lineno})", 1) from None
+    except ValueError as e:
+        raise CLIError(f"{shown} is not a Python program ({e})", 1) from None
+
+
+def _program_frame(tb, prog: str):
+    """The innermost traceback entry in the program's own file (else the innermost outside texgl)."""
+    import traceback
+    entries = traceback.extract_tb(tb)
+    here = os.path.dirname(os.path.abspath(__file__))
+    for e in reversed(entries):
+        if os.path.abspath(e.filename) == prog:
+            return e
+    for e in reversed(entries):
+        if not os.path.abspath(e.filename).startswith(here) and "runpy" not in e.filename:
+            return e
+    return entries[-1] if entries else None
+
+
+def _exec_program(args, prog: str, code) -> int:
+    """Run the compiled program as ``__main__`` with OpenGL redirected to texgl."""
+    import traceback
     with opengl_redirect():
         sys.argv = [args.program] + list(args.args)
         sys.path.insert(0, os.path.dirname(prog))
+        main_mod = types.ModuleType("__main__")
+        main_mod.__file__ = prog
+        main_mod.__builtins__ = __builtins__
+        saved_main = sys.modules.get("__main__")
+        sys.modules["__main__"] = main_mod
         try:
-            runpy.run_path(prog, run_name="__main__")
+            exec(code, main_mod.__dict__)
         except SystemExit as e:
-            code = e.code
-            if code is None:
+            c = e.code
+            if c is None:
                 return 0
-            if isinstance(code, int):
-                return code
-            print(code, file=sys.stderr)
+            if isinstance(c, int):
+                return c
+            print(c, file=sys.stderr)
             return 1
+        except KeyboardInterrupt:
+            raise
+        except ModuleNotFoundError as e:
+            if getattr(args, "traceback", False):
+                traceback.print_exc()
+            if (e.name or "").startswith("OpenGL"):
+                raise CLIError(f"{args.program} needs {e.name}: {str(e).removeprefix('texgl run: ')}",
+                               1) from None
+            raise CLIError(f"{args.program} needs the module {e.name!r}, which is not installed "
+                           f"(pip install {(e.name or '').split('.')[0]}?)", 1) from None
+        except Exception as e:
+            if getattr(args, "traceback", False):
+                traceback.print_exc()
+            where = _program_frame(e.__traceback__, prog)
+            loc = (f" ({os.path.basename(where.filename)}, line {where.lineno}, in {where.name})"
+                   if where else "")
+            raise CLIError(f"{args.program} failed: {type(e).__name__}: {e}{loc}; "
+                           "--traceback shows the whole traceback", 1) from None
+        finally:
+            if saved_main is not None:
+                sys.modules["__main__"] = saved_main
     return 0
+
+
+def _run_settings(args):
+    from .glut import runconfig
+    try:
+        return runconfig.from_environment(
+            frames=args.frames, fps=args.fps, size=getattr(args, "size_text", None),
+            keys=args.keys, output=args.output, keep_alpha=args.keep_alpha)
+    except runconfig.RunSettingsError as e:
+        raise CLIError(str(e)) from None
+
+
+def _report_run(args, settings) -> None:
+    """Say what the run wrote, or that it wrote nothing."""
+    from .glut import window
+    last = dict(window.LAST_RUN)
+    if not last:
+        if settings.output:
+            print(f"texgl run: {args.program} showed no GLUT frame (it never reached "
+                  f"glutMainLoop); nothing written to {settings.output}", file=sys.stderr)
+        return
+    written = last.get("written") or []
+    if len(written) > 4:
+        print(f"{written[0]}\n... ({len(written)} files)\n{written[-1]}")
+    else:
+        for w in written:
+            print(w)
+    if not settings.output:
+        n = last.get("frames", 0)
+        print(f"texgl run: {n} frame{'s' * (n != 1)} shown, nothing saved: add --output "
+              "out.png (last frame), frame%04d.png (every frame), out.gif or out.mp4",
+              file=sys.stderr)
+    if last.get("undelivered"):
+        left = last["undelivered"]
+        print(f"texgl run: the program ended before {len(left)} --keys "
+              f"entr{'ies' if len(left) > 1 else 'y'} ({', '.join(left[:5])}"
+              f"{', ...' if len(left) > 5 else ''}) could be delivered", file=sys.stderr)
+
+
+def _cmd_run(args) -> int:
+    from .glut import runconfig, window
+    settings = _run_settings(args)
+    prog = _program_path(args.program)
+    code = _compile_program(prog, args.program)
+    runconfig.install(settings)
+    window.LAST_RUN.clear()
+    try:
+        status = _exec_program(args, prog, code)
+    finally:
+        runconfig.install(None)
+    _report_run(args, settings)
+    return status
+
+
+def _cmd_view(args) -> int:
+    from .glut import runconfig, tkview
+    prog = _program_path(args.program)
+    code = _compile_program(prog, args.program)
+    try:
+        settings = runconfig.from_environment({}, size=args.size_text)
+    except runconfig.RunSettingsError as e:
+        raise CLIError(str(e)) from None
+    try:
+        driver = tkview.TkDriver(show_fps=not args.no_fps)
+    except tkview.NoDisplayError as e:
+        raise CLIError(f"{e}; run the program headless instead, e.g. "
+                       f"texgl run --keys l,up --output out.png {args.program}") from None
+    runconfig.install(settings)
+    try:
+        with tkview.driving(driver):
+            return _exec_program(args, prog, code)
+    finally:
+        runconfig.install(None)
+        driver.destroy()
 
 
 def _human(n: int) -> str:
@@ -291,27 +495,159 @@ def _cmd_cache(args) -> int:
     return 0
 
 
+def _version() -> str:
+    import platform
+
+    import numba
+    import numpy
+
+    import texgl
+    return (f"texgl {texgl.__version__} (Python {platform.python_version()}, "
+            f"NumPy {numpy.__version__}, Numba {numba.__version__})")
+
+
+class _Formatter(argparse.RawDescriptionHelpFormatter):
+    """Keeps the numpydoc-style sections of the descriptions and epilogs as written."""
+
+    def __init__(self, prog):
+        super().__init__(prog, max_help_position=30, width=92)
+
+
+def _sub(sub, name: str, summary: str, text: str, epilog: str):
+    return sub.add_parser(name, help=summary, description=f"{summary}\n\n{text}".rstrip(),
+                          epilog=epilog, formatter_class=_Formatter)
+
+
+_RUN_TEXT = """\
+The program runs unchanged: its `import OpenGL.GL`, `OpenGL.GLU` and `OpenGL.GLUT`
+are served by texgl, and glutMainLoop runs freeglut's loop headless, in virtual time
+(GLUT_ELAPSED_TIME and timers advance 1000/FPS ms per frame), so every run draws the
+same frames."""
+
+_RUN_EPILOG = """\
+Scripted input (--keys)
+-----------------------
+Comma-separated entries; entry k is delivered before frame k+1, so frame 1 shows
+the program's initial state.  An entry is
+  a character         l  m  +  1  L (comes with Shift)
+  a key name          space esc enter tab backspace delete comma
+  a special key       up down left right f1..f12 page_up page_down home end insert
+  a mouse action      click:left|middle|right@X,Y   drag:left@X0,Y0-X1,Y1
+                      move@X,Y   wheel:up|down@X,Y  (window pixels, y down)
+  a menu choice       menu:right:2  (2nd entry of the menu on the right button)
+  other               resize:WxH   wait (no input for that frame)
+optionally after shift+, ctrl+ or alt+ (ctrl+s, shift+up).  Keys go to
+glutKeyboardFunc then glutKeyboardUpFunc, special keys to glutSpecialFunc then
+glutSpecialUpFunc, clicks to glutMouseFunc, drags to glutMotionFunc, moves to
+glutPassiveMotionFunc, as freeglut calls them.
+
+Output (--output)
+-----------------
+  out.png           the last frame of each window (a second window: out-2.png)
+  frame%04d.png     every frame, numbered from 1
+  anim.gif          the animation at --fps
+  anim.mp4          the animation as H.264 (needs: pip install "texgl[video]")
+
+Environment
+-----------
+Each option has an alias; the command line wins, and a bad value is an error.
+  TEXGL_GLUT_FRAMES      --frames
+  TEXGL_GLUT_FPS         --fps   (TEXGL_GLUT_FRAME_MS: milliseconds per frame)
+  TEXGL_GLUT_SIZE        --size
+  TEXGL_GLUT_KEYS        --keys
+  TEXGL_GLUT_OUTPUT      --output
+  TEXGL_GLUT_KEEP_ALPHA  --keep-alpha (1 or 0)
+
+Examples
+--------
+  texgl run --keys l,l,up,up --output frame%02d.png lesson7.py
+  texgl run --frames 60 --fps 30 --output spin.gif gears.py
+  texgl run --size 320x240 --keys click:left@160,120 --output click.png prog.py -- -v"""
+
+_VIEW_TEXT = """\
+A Tk window shows the program's frames as it draws them, in real time, with its
+keyboard, mouse, motion, entry, reshape (the window is resizable) and visibility
+callbacks; glutFullScreen, glutSetWindowTitle and menus (a Tk popup on the attached
+button) work as in freeglut.  The bar at the bottom shows the frame rate.  It needs a
+display (X11, or Xvfb); without one, run the program headless with `texgl run`."""
+
+_VIEW_EPILOG = """\
+Examples
+--------
+  texgl view lesson7.py
+  texgl view --size 800x600 gears.py"""
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="texgl", description="texgl: OpenGL 1.x fixed function on the CPU")
-    sub = ap.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("list", help="list registry scenes")
-    p.add_argument("--tag", help="only scenes with this tag")
+    """The ``texgl`` argument parser, one sub-parser per command."""
+    ap = argparse.ArgumentParser(
+        prog="texgl", formatter_class=_Formatter,
+        description="texgl: the OpenGL 1.x fixed-function pipeline on the CPU, headless.",
+        epilog="Examples\n--------\n  texgl gallery gallery/\n  texgl render wrap_repeat_nearest "
+               "--size 256x256 -o wrap.png\n  texgl run --keys l,up --output out.png prog.py\n\n"
+               "`texgl COMMAND --help` describes each command.")
+    ap.add_argument("--version", action="version", version=_version(),
+                    help="print texgl's version (and Python's, NumPy's, Numba's) and exit")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = _sub(sub, "list", "List the registry's scenes (the conformance catalogue).",
+             "One name per line; with -v also size, module, tags and description.",
+             "Examples\n--------\n  texgl list --tag mipmap\n  texgl list -v | head")
+    p.add_argument("--tag", help="only scenes with this tag (e.g. mipmap, texenv)")
     p.add_argument("-v", "--verbose", action="store_true", help="size, module, tags and description")
     p.set_defaults(func=_cmd_list)
-    p = sub.add_parser("render", help="render one registry scene to a PNG")
-    p.add_argument("scene")
+
+    p = _sub(sub, "render", "Render one registry scene to a PNG.",
+             "The scene is drawn on a fresh texgl context of its own size (or --size) and\n"
+             "saved as a PNG; the path is printed.",
+             "Examples\n--------\n  texgl render wrap_repeat_nearest\n"
+             "  texgl render mipmap_floor_trilinear --size 512x512 -o floor.png\n"
+             "  texgl render wrap_repeat_nearest --scale 4")
+    p.add_argument("scene", help="a scene name (`texgl list` shows them)")
     p.add_argument("-o", "--output", help="output PNG (default SCENE.png)")
-    p.add_argument("--scale", type=int, default=1, help="nearest-neighbour upscaling factor")
+    p.add_argument("--size", type=_size_arg, metavar="WxH",
+                   help="render at this size instead of the scene's own (e.g. 256x256)")
+    p.add_argument("--scale", type=_scale_arg, default=1, metavar="N",
+                   help="enlarge the image N times, nearest neighbour (1..64; default 1)")
     p.set_defaults(func=_cmd_render)
+
     p = sub.add_parser("gallery", help="render the gallery (PNGs + index.html)")
     p.add_argument("out_dir")
     p.add_argument("scenes", nargs="*", help="scene names (default: all gallery scenes)")
     p.set_defaults(func=_cmd_gallery)
-    p = sub.add_parser("run", help="run a PyOpenGL program on texgl")
-    p.add_argument("program")
-    p.add_argument("args", nargs=argparse.REMAINDER)
+
+    p = _sub(sub, "run", "Run a PyOpenGL/GLUT program on texgl, headless, and save its frames.",
+             _RUN_TEXT, _RUN_EPILOG)
+    p.add_argument("--frames", metavar="N",
+                   help="frames to run (default: one more than the --keys entries, else 1)")
+    p.add_argument("--fps", metavar="F", help="virtual frames per second (default 62.5: 16 ms)")
+    p.add_argument("--size", dest="size_text", metavar="WxH",
+                   help="window size, overriding glutInitWindowSize (e.g. 640x480)")
+    p.add_argument("--keys", metavar="SPEC", help="scripted input, see below (e.g. l,up,click:left@10,20)")
+    p.add_argument("--output", "-o", metavar="PATH", help="where frames go, see below")
+    p.add_argument("--keep-alpha", action="store_true",
+                   help="keep the framebuffer's alpha in saved images (default: opaque)")
+    p.add_argument("--traceback", action="store_true",
+                   help="show the whole traceback when the program fails")
+    p.add_argument("program", help="the program's .py file")
+    p.add_argument("args", nargs=argparse.REMAINDER, help="the program's own arguments")
     p.set_defaults(func=_cmd_run)
-    p = sub.add_parser("cache", help="show (--info, the default) or empty (--clear) texgl's cache")
+
+    p = _sub(sub, "view", "Run a PyOpenGL/GLUT program on texgl in a real window.", _VIEW_TEXT,
+             _VIEW_EPILOG)
+    p.add_argument("--size", dest="size_text", metavar="WxH",
+                   help="window size, overriding glutInitWindowSize")
+    p.add_argument("--no-fps", action="store_true", help="hide the frame-rate bar")
+    p.add_argument("--traceback", action="store_true",
+                   help="show the whole traceback when the program fails")
+    p.add_argument("program", help="the program's .py file")
+    p.add_argument("args", nargs=argparse.REMAINDER, help="the program's own arguments")
+    p.set_defaults(func=_cmd_view)
+
+    p = _sub(sub, "cache", "Show (--info, the default) or empty (--clear) texgl's cache.",
+             "Numba's compiled kernels live in the per-user cache directory\n"
+             "(~/.cache/texgl, or $TEXGL_CACHE_DIR), never inside the installed package.",
+             "Examples\n--------\n  texgl cache\n  texgl cache --clear")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--info", action="store_true", help="where the cache is and what it holds")
     g.add_argument("--clear", action="store_true", help="delete the cache (kernels recompile)")
@@ -319,10 +655,41 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _stdout_gone() -> None:
+    """The reader of stdout went away (``texgl list | head``): stop quietly.
+
+    Python's recipe: point stdout at devnull so the interpreter's final flush
+    does not raise BrokenPipeError again.
+    """
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv=None) -> int:
-    """Entry point of the ``texgl`` console script; returns the exit status."""
-    args = build_parser().parse_args(argv)
-    return args.func(args)
+    """Entry point of the ``texgl`` console script; returns the exit status.
+
+    A mistake (a bad scene name, size, file or program) is one line on
+    stderr, ``texgl COMMAND: error: ...``, and status 2 (1 when the program
+    itself failed); no traceback.
+    """
+    from .scenes import UnknownSceneError
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    where = f"texgl {args.command}"
+    try:
+        return args.func(args)
+    except CLIError as e:
+        print(f"{where}: error: {e}", file=sys.stderr)
+        return e.status
+    except UnknownSceneError as e:
+        print(f"{where}: error: {e}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        _stdout_gone()
+        return 0
 
 
 if __name__ == "__main__":

@@ -7,31 +7,42 @@ stencil buffer only with GLUT_STENCIL, a depth buffer with GLUT_DEPTH or
 GLUT_STENCIL (24 bits next to a stencil buffer, 32 bits without one), an
 accumulation buffer (16 bits per channel) only with GLUT_ACCUM.
 
+The run is configured by ``texgl run``'s options or their environment
+variables (:mod:`texgl.glut.runconfig`: ``--frames``/``TEXGL_GLUT_FRAMES``,
+``--fps``, ``--size``, ``--keys``, ``--output``); a bad value is an error.
+
 :func:`glutMainLoop` runs freeglut's loop (fg_main.c) in *virtual time*:
 
-1. Each pass (:func:`glutMainLoopEvent`) fires the timers that are due when
-   the pass starts, in order of due time -- not the ones they arm, so a
-   timer re-arming itself with 0 ms cannot starve the loop (freeglut's
-   fghCheckTimers compares against the time taken once, at the start) --
-   then does each window's pending work: a new window gets its reshape
-   callback (the default one sets glViewport(0, 0, w, h), as freeglut's),
-   its visibility / window-status callback (visible, as at X's MapNotify),
-   then its display callback; later a pending reshape (glutReshapeWindow),
-   then a posted redisplay (glutPostRedisplay).
+1. Each pass (:func:`glutMainLoopEvent`) first delivers the scripted input
+   that is due (``--keys``: entry k once k frames are done; freeglut reads
+   the X events first, :mod:`texgl.glut.input`), then fires the timers
+   that are due when the pass starts, in order of due time -- not the ones
+   they arm, so a timer re-arming itself with 0 ms cannot starve the loop
+   (freeglut's fghCheckTimers compares against the time taken once, at the
+   start) -- then does each window's pending work: a new window gets its
+   reshape callback (the default one sets glViewport(0, 0, w, h), as
+   freeglut's), its visibility / window-status callback (visible, as at X's
+   MapNotify), then its display callback; later a pending reshape
+   (glutReshapeWindow), then a posted redisplay (glutPostRedisplay).
 2. After each pass the idle callback runs if there is one; otherwise, when
-   only timers are left, the clock jumps to the next due time.
+   only timers are left, the clock jumps to the next due time.  While
+   scripted input is pending and nothing would draw within one frame
+   interval, that interval passes with the picture unchanged: the window's
+   last image counts again as a frame (*held* frame), so frame k+1 always
+   shows what entry k did.
 3. A *frame* ends at glutSwapBuffers, or at the end of a display callback
-   that did not swap.  Each frame advances GLUT_ELAPSED_TIME by
-   ``TEXGL_GLUT_FRAME_MS`` (default 16); the window's image is kept.
-4. The loop stops after ``TEXGL_GLUT_FRAMES`` frames (default 1), when
-   glutLeaveMainLoop is called, when nothing can happen any more, or after
-   100 idle calls in a row without a frame.  A program that drives its own
-   loop with glutMainLoopEvent is stopped the same way: after the last
-   frame the images are saved and the process exits with status 0.
-5. Every window's last frame is written to ``TEXGL_GLUT_OUTPUT`` if it is
-   set (a PNG path; windows after the first add ``-<window id>`` before the
-   suffix).  Saved images are opaque, as a window on screen is (alpha
-   255); ``TEXGL_GLUT_KEEP_ALPHA=1`` keeps the framebuffer's alpha.
+   that did not swap.  Each frame advances GLUT_ELAPSED_TIME by one frame
+   interval (1000 / ``--fps`` ms; default 16 ms); the window's image is kept.
+4. The loop stops after ``--frames`` frames (default: one more than the
+   scripted entries, so 1 without input), when glutLeaveMainLoop is called,
+   when nothing can happen any more, or after 100 idle calls in a row
+   without a frame.  A program that drives its own loop with
+   glutMainLoopEvent is stopped the same way: after the last frame the
+   images are saved and the process exits with status 0.
+5. Frames go to ``--output`` (:mod:`texgl.glut.recording`: the last frame,
+   every frame, a GIF or an MP4; windows after the first add ``-<window
+   id>`` before the suffix).  Saved images are opaque, as a window on
+   screen is (alpha 255); ``--keep-alpha`` keeps the framebuffer's alpha.
 6. The windows are then closed as if by the user: close callbacks run, and
    with freeglut's default GLUT_ACTION_ON_WINDOW_CLOSE = GLUT_ACTION_EXIT the
    process exits with status 0 (``SystemExit(0)``, as freeglut calls
@@ -44,12 +55,15 @@ ctypes, which prints and ignores the exception).  SystemExit and
 KeyboardInterrupt still end the program.
 
 Time is virtual so runs are reproducible: GLUT_ELAPSED_TIME starts at 0 at
-glutInit and moves only as said above.
+glutInit and moves only as said above.  Under ``texgl view``
+(:mod:`texgl.glut.tkview`) the same loop runs in a Tk window on the wall
+clock, with real input.
 
-No input events are ever generated: keyboard, special, mouse and motion
-callbacks are stored (and returned by tests' introspection) but never
-called.  Menus are accepted and inert.  Not provided: stroke fonts,
-subwindows, overlays, game mode, joysticks (bitmap fonts are in fonts.py).
+Input callbacks (keyboard, special, mouse, motion, wheel, entry) are called
+by scripted input or by ``texgl view``, as freeglut 3.4 on X11 calls them;
+menus open on their attached button (a Tk popup, or a ``menu:`` entry).
+Not provided: stroke fonts, subwindows, overlays, game mode, joysticks
+(bitmap fonts are in fonts.py).
 
 Deliberate deviations from freeglut: the shapes draw on any current texgl
 context, glutInit or not; glutInit may be called again after glutMainLoop
@@ -62,6 +76,7 @@ from __future__ import annotations
 import heapq
 import os
 import sys
+import time
 import traceback
 from dataclasses import dataclass, field
 
@@ -178,6 +193,10 @@ class Window:
     in_display: bool = False
     swapped: bool = False    # glutSwapBuffers called during the current display callback
     image: object = None     # the last frame, (h, w, 4) uint8 top row first
+    menus: dict = field(default_factory=dict)    # mouse button -> attached menu id
+    pointer: tuple = None    # last pointer position (window coordinates, y down)
+    buttons: set = field(default_factory=set)    # mouse buttons held
+    fullscreen: bool = False
 
     @property
     def width(self) -> int:
@@ -219,14 +238,38 @@ class _Glut:
         self.leave = False
         self.frames = 0                 # frames ended, all windows
         self.own_loop = False           # the program calls glutMainLoopEvent itself
-        self.frames_wanted = 1          # TEXGL_GLUT_FRAMES
-        self.frame_ms = 16              # TEXGL_GLUT_FRAME_MS
+        self.frames_wanted = 1          # --frames / TEXGL_GLUT_FRAMES
+        self.frame_ms = 16.0            # 1000 / --fps, or TEXGL_GLUT_FRAME_MS
+        self.settings = None            # runconfig.RunSettings of the current run
+        self.script: list = []          # scripted input entries not yet delivered
+        self.delivered = 0              # scripted input entries delivered
+        self.recorder = None            # recording.Recorder of the current run
+        self.modifiers = None           # glutGetModifiers during an input callback
+        self.driver = _DRIVER           # an interactive front end (texgl view) or None
+        self.realtime = _DRIVER is not None   # the clock is the wall clock (texgl view)
+        self.t0 = 0.0                   # time.monotonic() at glutInit, in realtime mode
         self.context_version = (1, 0)
         self.context_flags = 0
         self.context_profile = 0
 
 
+#: The interactive front end installed by :func:`set_driver` (kept across resets).
+_DRIVER = None
 _G = _Glut()
+
+
+def set_driver(driver) -> None:
+    """Run the main loop through ``driver`` (``texgl view``'s Tk windows), or headless (None).
+
+    The driver gets notified of window changes (``window_created``,
+    ``title_changed``, ``window_resized``, ``frame``, ...) and runs the loop
+    with ``main_loop()``; the clock is then the wall clock.
+    """
+    global _DRIVER
+    _DRIVER = driver
+    _G.driver, _G.realtime = driver, driver is not None
+    if driver is not None:
+        _G.t0 = time.monotonic()
 
 
 def reset() -> None:
@@ -297,6 +340,7 @@ def glutInit(*args):
     if not _G.initialised:
         _G.initialised = True
         _G.clock = 0
+        _G.t0 = time.monotonic()
         from . import geometry
         geometry.PROGRAM_NAME = argv[0].decode("latin-1", "replace")
     out, i = [argv[0]], 1
@@ -372,6 +416,9 @@ def glutCreateWindow(title):
     w, h = _G.init_size
     if w <= 0 or h <= 0:
         w, h = 300, 300
+    settings = _settings()
+    if settings.size is not None:      # texgl run --size WxH wins over glutInitWindowSize
+        w, h = settings.size
     ctx = Context(w, h, **buffers_for_mode(_G.display_mode))
     ctx.doublebuffer = bool(_G.display_mode & GLUT_DOUBLE)
     win = Window(_G.next_window, _str(title), ctx, _G.init_pos[0], _G.init_pos[1],
@@ -379,6 +426,7 @@ def glutCreateWindow(title):
     _G.windows[win.id] = win
     _G.next_window += 1
     _G.current = win.id
+    _notify("window_created", win)
     return win.id
 
 
@@ -418,6 +466,7 @@ def glutDestroyWindow(window):
         C.set_current(None)
     if _G.current == win.id:
         _G.current = 0
+    _notify("window_destroyed", win)
 
 
 def glutSetWindow(window):
@@ -458,7 +507,9 @@ def glutReportErrors():
 
 
 def glutSetWindowTitle(title):
-    _window("glutSetWindowTitle").title = _str(title)
+    win = _window("glutSetWindowTitle")
+    win.title = _str(title)
+    _notify("title_changed", win)
 
 
 def glutSetIconTitle(title):
@@ -468,6 +519,7 @@ def glutSetIconTitle(title):
 def glutPositionWindow(x, y):
     win = _window("glutPositionWindow")
     win.x, win.y = int(x), int(y)
+    _notify("window_moved", win)
 
 
 def glutReshapeWindow(width, height):
@@ -478,21 +530,37 @@ def glutReshapeWindow(width, height):
     h = V.integer("glutReshapeWindow", "height", height)
     if (w, h) == (win.width, win.height) or w <= 0 or h <= 0:
         return
-    win.context.resize(w, h)
+    win.fullscreen = False
+    _user_resize(win, w, h)
+    _notify("window_resized", win)
+
+
+def _user_resize(win: Window, w: int, h: int) -> None:
+    """The window became ``w`` x ``h`` (the program, the user or --keys resize:WxH): new
+    buffers (contents undefined), then a reshape and a redisplay (X's ConfigureNotify)."""
+    if (w, h) == (win.width, win.height):
+        return
+    win.context.resize(int(w), int(h))
     win.needs_reshape = True
     win.needs_display = True
 
 
 def glutShowWindow():
-    _window("glutShowWindow").visible = True
+    win = _window("glutShowWindow")
+    win.visible = True
+    _notify("window_shown", win, True)
 
 
 def glutHideWindow():
-    _window("glutHideWindow").visible = False
+    win = _window("glutHideWindow")
+    win.visible = False
+    _notify("window_shown", win, False)
 
 
 def glutIconifyWindow():
-    _window("glutIconifyWindow").visible = False
+    win = _window("glutIconifyWindow")
+    win.visible = False
+    _notify("window_shown", win, False)
 
 
 def glutPopWindow():
@@ -504,16 +572,24 @@ def glutPushWindow():
 
 
 def glutFullScreen():
-    """Accepted; the window keeps its size (there is no screen to fill)."""
-    _window("glutFullScreen")
+    """Fill the screen: in ``texgl view`` the Tk window goes full screen (and the
+    program gets a reshape); headless there is no screen, so the window keeps its
+    size (freeglut under a window manager that refuses it does the same)."""
+    win = _window("glutFullScreen")
+    win.fullscreen = True
+    _notify("window_fullscreen", win, True)
 
 
 def glutLeaveFullScreen():
-    _window("glutLeaveFullScreen")
+    win = _window("glutLeaveFullScreen")
+    win.fullscreen = False
+    _notify("window_fullscreen", win, False)
 
 
 def glutFullScreenToggle():
-    _window("glutFullScreenToggle")
+    win = _window("glutFullScreenToggle")
+    win.fullscreen = not win.fullscreen
+    _notify("window_fullscreen", win, win.fullscreen)
 
 
 def glutSetCursor(cursor):
@@ -553,10 +629,14 @@ def glutSetKeyRepeat(mode):
 
 
 def glutGetModifiers():
-    """Outside an input callback freeglut warns and returns 0; texgl calls no input callbacks."""
-    print(f"freeglut ({_program()}): glutGetModifiers() called outside an input callback",
-          file=sys.stderr)
-    return 0
+    """GLUT_ACTIVE_SHIFT | CTRL | ALT held during the current keyboard, special, mouse or
+    motion callback; outside one freeglut warns and returns 0 (fg_state.c)."""
+    _require_init("glutGetModifiers")
+    if _G.modifiers is None:
+        print(f"freeglut ({_program()}): glutGetModifiers() called outside an input callback",
+              file=sys.stderr)
+        return 0
+    return _G.modifiers
 
 
 def _program() -> str:
@@ -594,11 +674,11 @@ def glutTimerFunc(milliseconds, function, value):
     """Call ``function(value)`` once, ``milliseconds`` of (virtual) time from now."""
     _require_init("glutTimerFunc")
     _G.timer_seq += 1
-    heapq.heappush(_G.timers, (_G.clock + max(0, int(milliseconds)), _G.timer_seq, function,
+    heapq.heappush(_G.timers, (_now() + max(0, int(milliseconds)), _G.timer_seq, function,
                                int(value)))
 
 
-# --- menus (accepted, never shown) -------------------------------------------------------
+# --- menus ---------------------------------------------------------------------------------
 
 def glutCreateMenu(callback):
     _require_init("glutCreateMenu")
@@ -659,11 +739,16 @@ def glutRemoveMenuItem(item):
 
 
 def glutAttachMenu(button):
-    _window("glutAttachMenu")
+    """Attach the current menu to a mouse button of the current window: pressing the
+    button opens the menu (a Tk popup in ``texgl view``, a ``menu:`` entry of
+    ``--keys``), and the mouse callback no longer sees that button."""
+    win = _window("glutAttachMenu")
+    if _G.current_menu in _G.menus:
+        win.menus[int(button)] = _G.current_menu
 
 
 def glutDetachMenu(button):
-    _window("glutDetachMenu")
+    _window("glutDetachMenu").menus.pop(int(button), None)
 
 
 def glutSetMenuData(data):
@@ -679,17 +764,20 @@ def glutGetMenuData():
 
 
 def glutMenuDestroyFunc(function):
-    """freeglut: called when the current menu is destroyed (menus are inert: kept only)."""
+    """freeglut: called when the current menu is destroyed (kept, not called)."""
     m = _menu()
     if m is not None:
         m.destroy = function
 
 
 def glutMenuStatusFunc(function):
-    _G.options["menu_status"] = function
+    """``function(status, x, y)`` when a menu opens (GLUT_MENU_IN_USE) or closes."""
+    _G.options["menu_status"] = function if function else None
 
 
-glutMenuStateFunc = glutMenuStatusFunc
+def glutMenuStateFunc(function):
+    """The older form: ``function(status)`` when a menu opens or closes."""
+    _G.options["menu_state"] = function if function else None
 
 
 # --- queries -------------------------------------------------------------------------------
@@ -708,7 +796,7 @@ def glutGet(what):
     if what == GLUT_INIT_STATE:
         return int(_G.initialised)
     if what == GLUT_ELAPSED_TIME:
-        return int(_G.clock)
+        return int(_now())
     if what == GLUT_VERSION:
         return _FREEGLUT_VERSION
     init = {GLUT_INIT_WINDOW_X: _G.init_pos[0], GLUT_INIT_WINDOW_Y: _G.init_pos[1],
@@ -820,11 +908,27 @@ def glutGetProcAddress(name):
 
 # --- the main loop ----------------------------------------------------------------------------
 
-def _env_int(name, default):
-    try:
-        return int(os.environ.get(name, default))
-    except ValueError:
-        return default
+def _settings():
+    """The run settings: installed by ``texgl run`` (runconfig.install), else the environment."""
+    from . import runconfig
+    if _G.settings is not None:
+        return _G.settings
+    return runconfig.installed() or runconfig.from_environment()
+
+
+def _notify(name: str, *args) -> None:
+    """Tell the interactive front end (``texgl view``), if any, what the program did."""
+    if _G.driver is not None:
+        fn = getattr(_G.driver, name, None)
+        if fn is not None:
+            fn(*args)
+
+
+def _now() -> float:
+    """GLUT_ELAPSED_TIME in milliseconds: virtual, or the wall clock under ``texgl view``."""
+    if _G.realtime:
+        return (time.monotonic() - _G.t0) * 1000.0
+    return _G.clock
 
 
 def _call(cb, *args) -> None:
@@ -838,18 +942,41 @@ def _call(cb, *args) -> None:
         traceback.print_exc()
 
 
-def _end_frame(win: Window) -> None:
-    """A frame of ``win`` is complete: keep its image, advance the virtual clock."""
-    img = win.context.image()
-    if os.environ.get("TEXGL_GLUT_KEEP_ALPHA") != "1":
+def _opaque(img):
+    if _G.settings is None or not _G.settings.keep_alpha:
         img[..., 3] = 255             # a window on screen is opaque
+    return img
+
+
+def _end_frame(win: Window) -> None:
+    """A frame of ``win`` is complete: keep its image, record it, advance the virtual clock."""
+    img = _opaque(win.context.image())
     win.image = img
     win.frames += 1
     _G.frames += 1
-    _G.clock += _G.frame_ms
-    if _G.own_loop and _G.frames >= _G.frames_wanted:
+    if _G.recorder is not None:
+        _G.recorder.frame(win.id, img)
+    _notify("frame", win, img)
+    if not _G.realtime:
+        _G.clock += _G.frame_ms
+    if _G.own_loop and _G.frames >= _G.frames_wanted and _G.driver is None:
         # A program driving its own loop with glutMainLoopEvent: the run is over.
         _G.leave = True
+
+
+def _hold_frame() -> None:
+    """A frame interval passes with nothing drawn: the screen shows the same picture, so
+    the window's last image counts again as a frame (scripted runs waiting for input)."""
+    win = _input_window()
+    if win is None:
+        return
+    img = win.image if win.image is not None else _opaque(win.context.image())
+    win.image = img
+    win.frames += 1
+    _G.frames += 1
+    if _G.recorder is not None:
+        _G.recorder.frame(win.id, img)
+    _G.clock += _G.frame_ms
 
 
 def _run_reshape(win: Window) -> None:
@@ -862,15 +989,25 @@ def _run_reshape(win: Window) -> None:
         glViewport(0, 0, win.width, win.height)
 
 
-def _run_visibility(win: Window) -> None:
-    """freeglut's X11 MapNotify: window status (fully retained) or visibility (visible)."""
-    status = win.callbacks.get("window_status")
-    if status is not None:
-        _call(status, GLUT_FULLY_RETAINED)
+def _window_status(win: Window, status: int) -> None:
+    """freeglut's window status (X MapNotify / VisibilityNotify / UnmapNotify): the window
+    status callback, or the visibility callback with freeglut's translation
+    (fghVisibility: hidden or fully covered -> GLUT_NOT_VISIBLE, else GLUT_VISIBLE)."""
+    cb = win.callbacks.get("window_status")
+    if cb is not None:
+        _select(win)
+        _call(cb, status)
         return
     vis = win.callbacks.get("visibility")
     if vis is not None:
-        _call(vis, GLUT_VISIBLE)
+        _select(win)
+        _call(vis, GLUT_NOT_VISIBLE if status in (GLUT_HIDDEN, GLUT_FULLY_COVERED)
+              else GLUT_VISIBLE)
+
+
+def _run_visibility(win: Window) -> None:
+    """freeglut's X11 MapNotify: window status (fully retained) or visibility (visible)."""
+    _window_status(win, GLUT_FULLY_RETAINED)
 
 
 def _run_display(win: Window) -> None:
@@ -893,6 +1030,8 @@ def _select(win: Window) -> None:
 
 
 def _done() -> bool:
+    if _G.driver is not None:
+        return _G.leave or not _G.windows
     return _G.leave or not _G.windows or _G.frames >= _G.frames_wanted
 
 
@@ -905,7 +1044,7 @@ def _check_timers() -> None:
     past the last one at the start), so 0 ms re-arming timers cannot starve
     the loop.
     """
-    now, last = _G.clock, _G.timer_seq
+    now, last = _now(), _G.timer_seq
     while _G.timers and _G.timers[0][0] <= now and _G.timers[0][1] <= last:
         _, _, func, value = heapq.heappop(_G.timers)
         _call(func, value)
@@ -913,8 +1052,31 @@ def _check_timers() -> None:
             return
 
 
+def _input_window():
+    """The window scripted input goes to: the first open window."""
+    return next(iter(_G.windows.values()), None)
+
+
+def _deliver_input() -> bool:
+    """Scripted input due now: entry k once k frames are done (freeglut reads X events
+    first in each glutMainLoopEvent).  Returns whether any entry was delivered."""
+    from . import input as glut_input
+    delivered = False
+    while _G.script and _G.frames >= _G.delivered + 1 and not _done():
+        win = _input_window()
+        if win is None:
+            return delivered
+        ev = _G.script.pop(0)
+        _G.delivered += 1
+        glut_input.deliver(win, ev)
+        delivered = True
+    return delivered
+
+
 def _pass() -> None:
-    """One iteration of freeglut's glutMainLoopEvent (fg_main.c): timers, then window work."""
+    """One iteration of freeglut's glutMainLoopEvent (fg_main.c): input, timers, window work."""
+    if _G.script:
+        _deliver_input()
     if _G.timers:
         _check_timers()
     for win in list(_G.windows.values()):
@@ -934,16 +1096,33 @@ def _pass() -> None:
             _run_display(win)
 
 
+def _work_pending() -> bool:
+    return any((w.needs_display and w.visible) or w.needs_reshape for w in _G.windows.values())
+
+
+def _waiting_for_input() -> bool:
+    """Scripted input is pending and nothing will draw within one frame interval."""
+    if not _G.script or _G.idle is not None or _work_pending():
+        return False
+    return not _G.timers or _G.timers[0][0] > _G.clock + _G.frame_ms
+
+
 def _configure_run() -> None:
-    _G.frames_wanted = max(0, _env_int("TEXGL_GLUT_FRAMES", 1))
-    _G.frame_ms = max(0, _env_int("TEXGL_GLUT_FRAME_MS", 16))
+    from . import recording
+    settings = _settings()
+    _G.settings = settings
+    _G.frames_wanted = settings.frames_wanted
+    _G.frame_ms = settings.frame_ms
+    _G.script = list(settings.keys)
+    _G.delivered = 0
+    _G.recorder = recording.Recorder(settings.output, settings.frame_ms)
 
 
 def glutMainLoopEvent():
-    """One pass of the loop: due timers, pending reshapes and redisplays (freeglut).
+    """One pass of the loop: scripted input, due timers, pending reshapes and redisplays.
 
     Outside glutMainLoop (a program running its own loop), the run ends once
-    ``TEXGL_GLUT_FRAMES`` frames are done: the images are saved and the
+    the frames (``--frames``) are done: the images are saved and the
     process exits with status 0, since a headless loop never gets the
     window-close event such a program waits for.
     """
@@ -951,60 +1130,63 @@ def glutMainLoopEvent():
     if not _G.running and not _G.own_loop:
         _configure_run()
         _G.own_loop, _G.frames = True, 0
+    if _G.driver is not None:
+        _G.driver.pump()
+    before = _G.frames
     _pass()
-    if _G.own_loop and _G.leave:
+    if _G.driver is None and _G.frames == before and not _G.leave and _waiting_for_input():
+        _hold_frame()
+        if _G.frames >= _G.frames_wanted:
+            _G.leave = True
+    if _G.own_loop and _G.leave and _G.driver is None:
         _save_outputs()
         raise SystemExit(0)
 
 
-def _save_outputs() -> None:
-    path = os.environ.get("TEXGL_GLUT_OUTPUT")
-    if not path or not _G.windows:
-        return
-    from PIL import Image
-    root, ext = os.path.splitext(path)
-    for k, win in enumerate(_G.windows.values()):
-        img = win.image
-        if img is None:               # never drew a frame: what the buffer holds
-            img = win.context.image()
-            if os.environ.get("TEXGL_GLUT_KEEP_ALPHA") != "1":
-                img[..., 3] = 255
-        Image.fromarray(img, "RGBA").save(path if k == 0 else f"{root}-{win.id}{ext or '.png'}")
+def _save_outputs() -> list:
+    """Finish the recording: each window's last frame (or its buffer if it never drew)."""
+    rec = _G.recorder
+    if rec is None:
+        return []
+    last = {}
+    for win in _G.windows.values():
+        last[win.id] = win.image if win.image is not None else _opaque(win.context.image())
+    _G.recorder = None
+    written = rec.close(last)
+    LAST_RUN.clear()
+    LAST_RUN.update(frames=_G.frames, written=list(written), output=rec.path,
+                    undelivered=[e.text for e in _G.script])
+    return written
+
+
+#: What the last run did: ``frames`` (frames shown, all windows), ``written``
+#: (paths saved), ``output`` (the --output path or None), ``undelivered`` (scripted
+#: entries the run ended before); read by ``texgl run``.
+LAST_RUN: dict = {}
+
+
+def _idle() -> None:
+    if _G.current not in _G.windows:
+        _select(next(iter(_G.windows.values())))
+    _call(_G.idle)
 
 
 def glutMainLoop():
-    """Run the bounded headless main loop (module docstring); then close or exit."""
+    """Run the bounded headless main loop (module docstring); then close or exit.
+
+    Under ``texgl view`` the interactive front end runs the loop instead, in
+    real time, until the last window is closed or glutLeaveMainLoop.
+    """
     _require_init("glutMainLoop")
     if not _G.windows:
         freeglut_error(" ERROR:  glutMainLoop called with no windows created.")
     _configure_run()
     _G.running, _G.leave, _G.own_loop, _G.frames = True, False, False, 0
-    idle_streak = 0
     try:
-        for _ in range(_MAX_ITERATIONS):
-            if _done():
-                break
-            before = _G.frames
-            _pass()
-            if _done():
-                break
-            if _G.idle is not None:
-                if _G.current not in _G.windows:
-                    _select(next(iter(_G.windows.values())))
-                _call(_G.idle)
-                idle_streak = 0 if _G.frames > before else idle_streak + 1
-                if idle_streak > _MAX_IDLE_WITHOUT_DISPLAY:
-                    break
-                continue
-            if _G.frames > before:
-                continue
-            if any((w.needs_display and w.visible) or w.needs_reshape
-                   for w in _G.windows.values()):
-                continue
-            if _G.timers:
-                _G.clock = max(_G.clock, _G.timers[0][0])
-                continue
-            break
+        if _G.driver is not None:
+            _G.driver.main_loop()
+        else:
+            _headless_loop()
     finally:
         _save_outputs()
         _G.running = False
@@ -1016,6 +1198,34 @@ def glutMainLoop():
     reset()
     if action == GLUT_ACTION_EXIT:
         sys.exit(0)
+
+
+def _headless_loop() -> None:
+    idle_streak = 0
+    for _ in range(_MAX_ITERATIONS):
+        if _done():
+            break
+        before = _G.frames
+        _pass()
+        if _done():
+            break
+        if _G.idle is not None:
+            _idle()
+            idle_streak = 0 if _G.frames > before else idle_streak + 1
+            if idle_streak > _MAX_IDLE_WITHOUT_DISPLAY:
+                break
+            continue
+        if _G.frames > before:
+            continue
+        if _work_pending():
+            continue
+        if _waiting_for_input():
+            _hold_frame()
+            continue
+        if _G.timers:
+            _G.clock = max(_G.clock, _G.timers[0][0])
+            continue
+        break
 
 
 def glutLeaveMainLoop():

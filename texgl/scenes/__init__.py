@@ -29,7 +29,8 @@ for _m in SCENE_MODULES:
     importlib.import_module(f"{__name__}.{_m}")
 del _m
 
-__all__ = ["REGISTRY", "Scene", "scene", "SCENE_MODULES", "get", "names",
+__all__ = ["REGISTRY", "Scene", "scene", "SCENE_MODULES", "get", "names", "suggest",
+           "UnknownSceneError",
            "texgl_modules", "render_texgl"]
 
 
@@ -38,14 +39,36 @@ def names(tag: str | None = None) -> list[str]:
     return [n for n, s in REGISTRY.items() if tag is None or tag in s.tags]
 
 
+class UnknownSceneError(KeyError):
+    """No scene of that name; the message suggests close names (a KeyError)."""
+
+    def __str__(self):
+        return str(self.args[0]) if self.args else ""
+
+
+def suggest(name: str, choices, n: int = 3) -> list:
+    """Up to ``n`` names of ``choices`` close to ``name`` (spelling, or containing it)."""
+    import difflib
+    choices = list(choices)
+    close = difflib.get_close_matches(name, choices, n=n, cutoff=0.6)
+    low = name.lower()
+    for c in choices:
+        if len(close) >= n:
+            break
+        if low and low in c.lower() and c not in close:
+            close.append(c)
+    return close
+
+
 def get(name: str) -> Scene:
-    """Look a scene up by name; the KeyError lists close names."""
+    """Look a scene up by name; the :class:`UnknownSceneError` suggests close names."""
     try:
         return REGISTRY[name]
-    except KeyError:
-        import difflib
-        close = difflib.get_close_matches(name, REGISTRY, n=5)
-        raise KeyError(f"no scene {name!r}; did you mean one of {close}?") from None
+    except (KeyError, TypeError):
+        close = suggest(str(name), REGISTRY)
+        hint = (f"did you mean {' or '.join(repr(c) for c in close)}?" if close
+                else f"`texgl list` shows the {len(REGISTRY)} scenes")
+        raise UnknownSceneError(f"no scene {name!r}; {hint}") from None
 
 
 def texgl_modules():
@@ -59,13 +82,15 @@ def texgl_modules():
     return gl, glu
 
 
-def render_texgl(sc: Scene | str):
+def render_texgl(sc: Scene | str, size: tuple | None = None):
     """Render one scene on a fresh ``texgl.Context`` and return its image.
 
     Parameters
     ----------
     sc : Scene or str
         The scene or its registry name.
+    size : (int, int), optional
+        (width, height) of the context instead of the scene's own.
 
     Returns
     -------
@@ -78,7 +103,8 @@ def render_texgl(sc: Scene | str):
     if isinstance(sc, str):
         sc = get(sc)
     GL, GLU = texgl_modules()
-    ctx = texgl.Context(sc.width, sc.height)
+    w, h = size if size is not None else (sc.width, sc.height)
+    ctx = texgl.Context(w, h)
     sc.func(GL, GLU)
     GL.glFinish()
     img = np.asarray(ctx.image())
