@@ -89,7 +89,8 @@ class _View:
         self.canvas = tk.Canvas(self.top, width=win.width, height=win.height, bd=0,
                                 highlightthickness=0, background="black", takefocus=1)
         self.canvas.pack(side="top", fill="both", expand=True)
-        self.bar = tk.Label(self.top, text="", anchor="w", font=("TkFixedFont", 9))
+        # width=1: the bar never widens the window; its text is clipped to the GL area.
+        self.bar = tk.Label(self.top, text="", anchor="w", width=1, font=("TkFixedFont", 9))
         if driver.show_fps:
             self.bar.pack(side="bottom", fill="x")
         x, y = win.x, win.y

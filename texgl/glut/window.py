@@ -1101,8 +1101,10 @@ def _work_pending() -> bool:
 
 
 def _waiting_for_input() -> bool:
-    """Scripted input is pending and nothing will draw within one frame interval."""
-    if not _G.script or _G.idle is not None or _work_pending():
+    """Scripted input is pending (or the last entry has not been shown yet: entry k shows
+    in frame k + 1) and nothing will draw within one frame interval."""
+    unshown = _G.delivered > 0 and _G.frames < _G.delivered + 1
+    if not (_G.script or unshown) or _G.idle is not None or _work_pending():
         return False
     return not _G.timers or _G.timers[0][0] > _G.clock + _G.frame_ms
 
