@@ -100,7 +100,8 @@ class _View:
         self.pending = None            # the newest frame not yet shown
         self.shown, self.t_fps, self.fps = 0, time.monotonic(), 0.0
         self.menu_widgets = []
-        self.configured = (win.width, win.height)
+        self.status = W.GLUT_FULLY_RETAINED    # what the loop's start reports
+        self.chars: dict = {}                   # keycode -> character of a held key
         self._bind()
 
     def _bind(self):
@@ -115,7 +116,6 @@ class _View:
         c.bind("<Configure>", self.configure)
         c.bind("<Expose>", self.expose)
         top.bind("<Unmap>", self.unmap)
-        top.bind("<Map>", self.map)
         c.bind("<Visibility>", self.visibility)
         top.protocol("WM_DELETE_WINDOW", self.close)
         c.focus_set()
@@ -137,9 +137,16 @@ class _View:
         x, y = e.x, e.y
         if e.widget is not self.canvas:
             x, y = e.x_root - self.canvas.winfo_rootx(), e.y_root - self.canvas.winfo_rooty()
-        if e.char:
+        char = e.char
+        if up and not char:
+            # Tk leaves %A empty on KeyRelease; X's XLookupString (freeglut's) gives the
+            # press's character: remember it by keycode.
+            char = self.chars.pop(e.keycode, "")
+        elif not up and char:
+            self.chars[e.keycode] = char
+        if char:
             try:
-                ch = e.char.encode("latin-1")[:1]
+                ch = char.encode("latin-1")[:1]
             except UnicodeEncodeError:
                 return                  # not a Latin-1 character: X would give no char code
             self._run(glut_input.key, self.win, ch, mods, up, x, y)
@@ -179,17 +186,20 @@ class _View:
 
     def unmap(self, e):
         if e.widget is self.top and self.win.id in W.state().windows:
-            self._run(W._window_status, self.win, W.GLUT_HIDDEN)
-
-    def map(self, e):
-        if e.widget is self.top and self.win.started and self.win.id in W.state().windows:
-            self._run(W._window_status, self.win, W.GLUT_FULLY_RETAINED)
+            self._status(W.GLUT_HIDDEN)
 
     def visibility(self, e):
         status = {"VisibilityUnobscured": W.GLUT_FULLY_RETAINED,
                   "VisibilityPartiallyObscured": W.GLUT_PARTIALLY_RETAINED,
                   "VisibilityFullyObscured": W.GLUT_FULLY_COVERED}.get(str(e.state))
         if status is not None and self.win.started:
+            self._status(status)
+
+    def _status(self, status):
+        """X sends VisibilityNotify when the visibility changes; the first one (the window
+        appearing) was already reported by the loop's start (as freeglut's MapNotify)."""
+        if status != self.status:
+            self.status = status
             self._run(W._window_status, self.win, status)
 
     def close(self):
