@@ -15,7 +15,9 @@ variables (:mod:`texgl.glut.runconfig`: ``--frames``/``TEXGL_GLUT_FRAMES``,
 
 1. Each pass (:func:`glutMainLoopEvent`) first delivers the scripted input
    that is due (``--keys``: entry k once k frames are done; freeglut reads
-   the X events first, :mod:`texgl.glut.input`), then fires the timers
+   the X events first, :mod:`texgl.glut.input`; with an idle callback, due
+   input is also delivered before it, so that entry k precedes frame k+1
+   when the idle callback draws), then fires the timers
    that are due when the pass starts, in order of due time -- not the ones
    they arm, so a timer re-arming itself with 0 ms cannot starve the loop
    (freeglut's fghCheckTimers compares against the time taken once, at the
@@ -1212,6 +1214,11 @@ def _headless_loop() -> None:
         if _done():
             break
         if _G.idle is not None:
+            if _G.script:
+                # A program drawing from its idle callback ends a frame there: entry k
+                # must still come before frame k+1 (a deviation in timing only: freeglut
+                # reads input at the start of the next glutMainLoopEvent).
+                _deliver_input()
             _idle()
             idle_streak = 0 if _G.frames > before else idle_streak + 1
             if idle_streak > _MAX_IDLE_WITHOUT_DISPLAY:
