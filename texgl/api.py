@@ -521,6 +521,10 @@ class Renderer:
         """Write the framebuffer as a PNG."""
         self.context.save(path)
 
+    def _repr_png_(self) -> bytes:
+        """The framebuffer as PNG bytes: Jupyter and IPython show a renderer as its picture."""
+        return self.context._repr_png_()
+
 
 def _install_guards() -> None:
     """Methods go through texgl's entry-point guard too: no raw Python error escapes."""

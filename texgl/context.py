@@ -128,8 +128,22 @@ class Context:
 
         Image.fromarray(self.image(), "RGBA").save(path)
 
+    def _repr_png_(self) -> bytes:
+        """The colour buffer as PNG bytes: Jupyter and IPython show a context as its picture."""
+        return _png_bytes(self.image())
+
     def __repr__(self):
         return f"<texgl.Context {self.width}x{self.height}{' (current)' if self.is_current else ''}>"
+
+
+def _png_bytes(img) -> bytes:
+    """(h, w, 4) uint8, top row first -> PNG file bytes."""
+    import io
+
+    from PIL import Image
+    buf = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(img), "RGBA").save(buf, format="PNG")
+    return buf.getvalue()
 
 
 def _size(width, height) -> tuple:
