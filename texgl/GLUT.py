@@ -5,8 +5,10 @@ and :mod:`texgl.glut.teapot`), the classic evaluator teapot
 (``glutSolidTeapot(size, classic=True)`` or
 :func:`texgl.glut.set_classic_teapot`), and a headless window system and
 bounded main loop (:mod:`texgl.glut.window`: windows are texgl contexts;
-``TEXGL_GLUT_FRAMES`` and ``TEXGL_GLUT_OUTPUT`` control glutMainLoop).
-``texgl run prog.py`` serves ``import OpenGL.GLUT`` from here.
+``texgl run``'s options or their ``TEXGL_GLUT_*`` aliases, :mod:`texgl.glut.runconfig`,
+control glutMainLoop), with input callbacks called as freeglut calls them
+(:mod:`texgl.glut.input`: scripted with ``texgl run --keys``, or real in
+``texgl view``).  ``texgl run prog.py`` serves ``import OpenGL.GLUT`` from here.
 
 freeglut's seven bitmap fonts (glutBitmapCharacter, glutBitmapString,
 glutBitmapWidth, glutBitmapLength, glutBitmapHeight; :mod:`texgl.glut.fonts`).

@@ -12,7 +12,8 @@ from pathlib import Path
 
 #: A texture-filter toggle, as course programs have: 'l' switches GL_NEAREST /
 #: GL_LINEAR on a magnified 4x4 checker; a left click moves a marker; the right
-#: button has a menu (1: red clear colour, 2: blue); every callback is logged.
+#: button has a menu (1: red clear colour, 2: blue); 'f' goes full screen; every
+#: callback is logged.
 FILTER_TOGGLE = r'''
 import sys
 from OpenGL.GL import *
@@ -53,6 +54,8 @@ def keyboard(key, x, y):
     if key == b"l":
         state["linear"] = not state["linear"]
         glutSetWindowTitle(b"filter linear" if state["linear"] else b"filter nearest")
+    elif key == b"f":
+        glutFullScreen()
     elif key == b"\x1b":
         sys.exit(0)
     glutPostRedisplay()

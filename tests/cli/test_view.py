@@ -6,7 +6,8 @@ and clicks.  Each screenshot of the window's GL area must equal the
 headless frame of the same state, pixel for pixel; the program's log must
 show the calls freeglut makes (entry, passive motion, keyboard with the
 pointer position, mouse, reshape after a resize, the menu on the right
-button) and glutSetWindowTitle must rename the window.
+button, a full-screen reshape after glutFullScreen) and glutSetWindowTitle
+must rename the window.
 
 Needs Xvfb and xdotool (the README's test command installs them); without
 them the test fails with the reason, unless TEXGL_ALLOW_NO_MESA=1 asks for
@@ -123,6 +124,8 @@ def test_view_window_matches_run_frames(display, tmp_path, capsys):
         _wait_for(lambda: any(line.startswith("reshape 120 ") for line in lines()), "the reshape")
 
         _xdotool(display, "mousemove", "--window", wid, 30, 30)
+        _xdotool(display, "key", "f")                          # glutFullScreen: the whole screen
+        _wait_for(lambda: "reshape 1024 768" in lines(), "the full-screen reshape")
         _xdotool(display, "key", "Escape")                     # the program calls sys.exit(0)
         assert view.wait(timeout=CHANGE_TIMEOUT) == 0
     finally:
