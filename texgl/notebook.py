@@ -40,8 +40,6 @@ import inspect
 import os
 import time
 
-import numpy as np
-
 __all__ = ["run", "show", "GLUTWidget", "DrawWidget", "browser_key"]
 
 

@@ -76,7 +76,6 @@ second glutInit).
 from __future__ import annotations
 
 import heapq
-import os
 import sys
 import time
 import traceback
