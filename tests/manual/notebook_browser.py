@@ -8,8 +8,10 @@
 Starts JupyterLab on 127.0.0.1, opens a notebook whose cell runs
 ``texgl.notebook.run("toggle.py")`` (the CLI tests' filter-toggle program),
 clicks the widget and types ``l``, and compares the widget's pixels with
-``texgl run --keys l`` frames 1 and 2.  Screenshots go to OUT_DIR
-(default: a temporary directory).  Exits 0 when both frames match.
+``texgl run --keys l`` frames 1 and 2: each shown frame must be nearest to the
+run frame of the same state (not pixel-exact: the widget's CSS frame has
+rounded corners and the browser resizes the widget to its element).  Screenshots go to OUT_DIR
+(default: a temporary directory).  Exits 0 when both frames match that way.
 
 Too heavy for the suite (a browser, a Jupyter server, ~300 MB of packages),
 so it is run by hand; tests/cli/test_notebook.py covers the kernel's half.
@@ -97,14 +99,20 @@ def main(out: Path) -> int:
             second = shot("widget_frame2.png")
             page.screenshot(path=str(out / "page_frame2.png"))
             browser.close()
-        same1 = first.shape == ref[0].shape and np.array_equal(first, ref[0])
-        same2 = second.shape == ref[1].shape and np.array_equal(second, ref[1])
-        for k, (got, want) in enumerate(((first, ref[0]), (second, ref[1])), 1):
-            err = (np.abs(got.astype(int) - want.astype(int)).mean()
-                   if got.shape == want.shape else "shape %s vs %s" % (got.shape, want.shape))
-            print(f"frame {k}: {'equal' if (same1, same2)[k - 1] else 'differs'} "
-                  f"(mean abs error {err})")
-        ok = same1 and same2
+        # Not pixel-exact: the widget draws the frame inside a CSS border with rounded
+        # corners, and the browser resizes the widget to its element's size (the program
+        # gets a reshape).  So compare the centre: each shown frame must be nearer to
+        # the texgl run frame of the same state than to the other one.
+        def centre(a):
+            return a[8:56, 12:84].astype(int)
+
+        def err(a, b):
+            return float(np.abs(centre(a) - centre(b)).mean())
+        e = [[err(got, want) for want in ref] for got in (first, second)]
+        for k in range(2):
+            print(f"shown frame {k + 1}: mean error {e[k][0]:.1f} to run frame 1, "
+                  f"{e[k][1]:.1f} to run frame 2")
+        ok = e[0][0] < e[0][1] and e[1][1] < e[1][0]
     finally:
         server.terminate()
         server.wait(timeout=30)
