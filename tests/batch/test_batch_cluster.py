@@ -340,15 +340,22 @@ def test_run_programs_crash_and_hang_reported_others_go_on(client, programs, tmp
     assert "bob forgot" in (out / "bob_main.stderr.txt").read_text()
 
 
-def test_run_programs_keys_not_supported(programs, tmp_path, capsys):
-    with pytest.raises(NotImplementedError, match="keys"):
-        batch.run_programs([programs / "hang.py"], keys="a,b", output=None)
-    rc = cli.main(["batch", "programs", str(programs / "hang.py"), "--keys", "a",
+def test_run_programs_bad_keys_fail_before_running(programs, tmp_path, capsys):
+    with pytest.raises(ValueError, match="keys"):
+        batch.run_programs([programs / "hang.py"], keys="a,nosuchkey", output=None)
+    rc = cli.main(["batch", "programs", str(programs / "hang.py"), "--keys", "click:sideways@1,2",
                    "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err.strip()
     assert rc == 2 and "keys" in err and "\n" not in err
     rc = cli.main(["batch", "programs", str(tmp_path / "missing.py"), "--out", str(tmp_path / "o")])
     assert rc == 2 and "no such program" in capsys.readouterr().err
+
+
+def test_keys_reach_the_programs_as_texgl_run_delivers_them():
+    from texgl.batch.programs import _keys_env
+    assert _keys_env(["l", "up"], 1) == {"TEXGL_GLUT_KEYS": "l,up", "TEXGL_GLUT_FRAMES": "3"}
+    assert _keys_env("space", 5)["TEXGL_GLUT_FRAMES"] == "5"
+    assert _keys_env(None, 1) == {}
 
 
 # --- the command line, through the scheduler address -----------------------------------------

@@ -99,12 +99,20 @@ def _unique_names(paths: list[Path]) -> list[str]:
     return [f"{n}-{i}" for i, n in enumerate(names)]
 
 
-def _keys_env(keys) -> dict:
+def _keys_env(keys, frames: int) -> dict:
+    """TEXGL_GLUT_KEYS (and enough TEXGL_GLUT_FRAMES) for ``keys``: a ``--keys``
+    specification or a list of its entries, checked here so a bad entry fails
+    before any task runs."""
     if keys is None or keys == "" or keys == [] or keys == ():
         return {}
-    raise NotImplementedError(
-        "run_programs: keys needs a way to feed key presses to `texgl run`, and this texgl's "
-        "headless GLUT has none (no TEXGL_GLUT_KEYS / `texgl run --keys`); pass keys=None")
+    from ..glut.input import KeySpecError, parse_keys
+    spec = keys if isinstance(keys, str) else ",".join(str(k) for k in keys)
+    try:
+        events = parse_keys(spec)
+    except KeySpecError as exc:
+        raise ValueError(f"run_programs: keys: {exc}") from None
+    # Entry k is delivered before frame k + 1 (texgl run --keys).
+    return {"TEXGL_GLUT_KEYS": spec, "TEXGL_GLUT_FRAMES": str(max(frames, len(events) + 1))}
 
 
 def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
@@ -124,10 +132,10 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
         cannot see the file runs a copy (without the files beside it).
     frames : int
         TEXGL_GLUT_FRAMES: display iterations before the windows are saved.
-    keys : None
-        Key presses to feed the programs.  This texgl's headless GLUT has no
-        way to inject them yet, so anything but None (or empty) raises
-        NotImplementedError.
+    keys : None, str or list of str
+        Scripted input, as ``texgl run --keys`` takes it (``"l,up,click:left@10,20"``
+        or the list of its entries): entry k is delivered before frame k + 1,
+        and at least entries + 1 frames run.
     client : None, str or distributed.Client
         As for :func:`render_sweep`.
     output : None, str or Path
@@ -158,7 +166,7 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
         raise ValueError(f"run_programs: frames must be an integer >= 0, got {frames!r}")
     if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout > 0:
         raise ValueError(f"run_programs: timeout must be a positive number of seconds, got {timeout!r}")
-    keys_env = _keys_env(keys)
+    keys_env = _keys_env(keys, frames)
     names = _unique_names([p.resolve() for p in paths])
     out = Path(output) if output is not None else None
     if out is not None:
