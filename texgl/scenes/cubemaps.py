@@ -2,7 +2,7 @@
 
 * REFLECTION_MAP and NORMAL_MAP texgen on spheres and tori, with a cube map
   whose six faces have distinct colours (a checker of each face colour), in
-  CLAMP_TO_EDGE as REFERENCE.md asks (llvmpipe forces it on cube maps).
+  CLAMP_TO_EDGE (llvmpipe forces it on cube maps).
 * Explicit glTexCoord3f / glTexCoord4f directions: the cube unfolded.
 * A mipmapped cube map, precedence (cube over 2D), an incomplete cube.
 * Maps made by rendering: the dynamic cube map (the scene rendered six times

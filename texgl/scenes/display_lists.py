@@ -4,7 +4,7 @@ pushes -- glCallLists with glListBase, GL_COMPILE_AND_EXECUTE, and vertex
 array and pixel data dereferenced when the list is compiled.
 
 Coordinates carry odd fractions so that no edge passes exactly through a
-pixel centre (REFERENCE.md); rotations are wrapped in glPushMatrix /
+pixel centre (a tie, which implementations break differently); rotations are wrapped in glPushMatrix /
 glPopMatrix so no rounding accumulates over a replay.
 """
 

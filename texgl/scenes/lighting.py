@@ -3,8 +3,8 @@ attenuation, materials and shininess, colour material, two-sided lighting,
 separate specular colour on a texture, GL_NORMALIZE / GL_RESCALE_NORMAL, local
 viewer, and the colour sum with lighting off.
 
-Spheres are built here as vertex arrays with numpy (gluSphere's layout: see
-REFERENCE.md) and drawn with glDrawElements.  Light positions, spot cones and
+Spheres are built here as vertex arrays with numpy (gluSphere's layout, as in
+SGI's GLU: texgl/glu) and drawn with glDrawElements.  Light positions, spot cones and
 the tessellation avoid vertices that sit exactly on a spot-cone edge or at
 n.L = 0, where float rounding would decide between lit and unlit.
 """

@@ -8,7 +8,7 @@ the viewer to 6+ at the horizon, so one picture crosses every level.  The
 each pixel uses -- and how biases, LOD clamps and BASE/MAX_LEVEL move it --
 is visible directly.
 
-Test design (REFERENCE.md): lambda crosses every k + 1/2 somewhere on a
+Test design: lambda crosses every k + 1/2 somewhere on a
 floor, so the exact boundaries are a handful of pixels where softpipe's table
 log2 and llvmpipe's exact rho disagree; the bar scales with that.  The
 orthographic LOD scenes use 64-texel textures on 19-pixel quads
@@ -300,25 +300,66 @@ def lod_ortho_quads(GL, GLU):
 
 # --- anisotropic filtering -----------------------------------------------------------
 
+def _aniso_texture():
+    """64x64 checker with 8-texel squares and red lines along two edges (every repeat)."""
+    img = checker(64, 64, 8, (250, 245, 235), (30, 60, 150))
+    img[0:2, :] = (220, 60, 30)
+    img[:, 0:2] = (220, 60, 30)
+    return img
+
+
+def _aniso_floor(GL, GLU, aniso):
+    """A long floor seen at grazing angles through a narrow (22 degree) lens.
+
+    Most of the frame is floor 3 to 20 degrees below the horizon, where a
+    pixel's footprint is 3 to 20 times longer than wide, so 2x, 4x and 16x
+    anisotropy each keep the checks visible a little further.
+    """
+    _begin(GL)
+    _texture(GL, GL.GL_LINEAR_MIPMAP_LINEAR)
+    if aniso is not None:
+        # PyOpenGL keeps the EXT token in OpenGL.GL.EXT; the value is fixed (0x84FE).
+        GL.glTexParameterf(GL.GL_TEXTURE_2D, MAX_ANISOTROPY_EXT, aniso)
+    _upload_levels(GL, _box_levels(_aniso_texture()))
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glViewport(0, 0, 96, 72)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(22.0, 96.0 / 72.0, 0.1, 200.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GLU.gluLookAt(0.13, 1.0, 2.0, 0.31, 0.0, -6.3, 0.0, 1.0, 0.0)
+    GL.glBegin(GL.GL_QUADS)
+    for s, t, x, z in ((0.0, 0.0, -12.1, 2.03), (12.0, 0.0, 11.9, 2.03),
+                       (12.0, 60.0, 11.9, -118.1), (0.0, 60.0, -12.1, -118.1)):
+        GL.glTexCoord2f(s + 0.013, t + 0.021)
+        GL.glVertex3f(x, 0.0, z)
+    GL.glEnd()
+
+
+@scene(96, 72, tags=("texture", "mipmap", "anisotropic", "perspective"))
+def floor_anisotropic_1x(GL, GLU):
+    """Grazing trilinear floor without anisotropy: the reference for the 2x, 4x and 16x scenes."""
+    _aniso_floor(GL, GLU, None)
+
+
 @scene(96, 72, tags=("texture", "mipmap", "anisotropic", "perspective"))
 def floor_anisotropic_2x(GL, GLU):
-    """Trilinear floor with TEXTURE_MAX_ANISOTROPY_EXT 2: sharper far field than isotropic."""
-    _floor_scene(GL, GLU, GL.GL_LINEAR_MIPMAP_LINEAR, aniso=2.0)
+    """The grazing floor with TEXTURE_MAX_ANISOTROPY_EXT 2: sharper than 1x further out."""
+    _aniso_floor(GL, GLU, 2.0)
 
 
 @scene(96, 72, tags=("texture", "mipmap", "anisotropic", "perspective"))
 def floor_anisotropic_4x(GL, GLU):
-    """Trilinear floor with TEXTURE_MAX_ANISOTROPY_EXT 4."""
-    _floor_scene(GL, GLU, GL.GL_LINEAR_MIPMAP_LINEAR, aniso=4.0)
+    """The grazing floor with TEXTURE_MAX_ANISOTROPY_EXT 4: checks visible further than 2x."""
+    _aniso_floor(GL, GLU, 4.0)
 
 
 @scene(96, 72, tags=("texture", "mipmap", "anisotropic", "perspective"))
 def floor_anisotropic_16x(GL, GLU):
-    """Trilinear floor with TEXTURE_MAX_ANISOTROPY_EXT 16 (the maximum)."""
-    _floor_scene(GL, GLU, GL.GL_LINEAR_MIPMAP_LINEAR, aniso=16.0)
+    """The grazing floor with TEXTURE_MAX_ANISOTROPY_EXT 16 (the maximum): checks up to the horizon."""
+    _aniso_floor(GL, GLU, 16.0)
 
-
-# --- 1D textures ---------------------------------------------------------------------
 
 def _tex1d(GL, filt, values, wrap=None):
     tex = GL.glGenTextures(1)

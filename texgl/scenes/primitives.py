@@ -4,7 +4,8 @@ arrays and glRect.
 
 Vertex coordinates carry odd fractions (.1 .. .9, points at .25) so that no
 edge passes exactly through a pixel centre where primitives of different
-colour meet, and no point or wide-line edge sits on one (REFERENCE.md).
+colour meet, and no point or wide-line edge sits on one (ties are broken
+differently by different rasterizers).
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@
 
 Geometry is built with numpy and drawn with vertex arrays, so the same code
 runs on Mesa and texgl.  Objects sit slightly off-axis so that no reflection
-or stripe edge falls exactly on a pixel centre by symmetry (REFERENCE.md).
+or stripe edge falls exactly on a pixel centre by symmetry (a tie).
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 The wrap scenes map a 4x4 palette texture (one colour per texel) onto the whole
 window with s in [-1.25, 2.25] and t in [-0.85, 1.9]: with 64 pixels no pixel
 centre lands on a texel edge (NEAREST) or texel centre line (LINEAR), so the
-result has no ties (REFERENCE.md, test design).
+result has no ties, which Mesa's drivers break differently.
 """
 
 from __future__ import annotations

@@ -1,0 +1,285 @@
+"""Chapter: texture coordinate generation."""
+
+from ._figure import Chapter, Figure
+
+_ENVIRONMENT = '''
+def environment(d):
+    """Colour (0..1) seen in unit directions d (..., 3): sky, sun, checkered ground."""
+    x, y, z = d[..., 0], d[..., 1], d[..., 2]
+    sky = np.stack([0.35 + 0.3 * (1 - y), 0.55 + 0.25 * (1 - y), np.full_like(y, 0.95)], -1)
+    sun = np.exp(-80 * np.sum((d - (-0.45, 0.6, 0.66)) ** 2, -1))[..., None]
+    sky = np.clip(sky + 2 * sun, 0, 1)
+    u = x / np.maximum(-y, 1e-3)              # the ground plane y = -1
+    v = z / np.maximum(-y, 1e-3)
+    check = ((np.floor(u) + np.floor(v)) % 2)[..., None]
+    ground = np.where(check > 0, (0.85, 0.2, 0.15), (0.95, 0.9, 0.8))
+    ground = ground * (0.4 + 0.6 * np.clip(-y * 3, 0, 1))[..., None]   # darker at the horizon
+    return np.where((y < 0)[..., None], ground, sky)
+'''
+
+TEXGEN_LINEAR = Figure(
+    name="texgen_linear",
+    title="OBJECT_LINEAR and EYE_LINEAR stripes from a 1D texture",
+    panels=("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_OBJECT_LINEAR, turned 40 degrees",
+            "GL_EYE_LINEAR, turned 40 degrees"),
+    columns=2,
+    text="""
+This is the classic "texgen" demonstration of the OpenGL Programming Guide.
+A 1D texture of red and green stripes; s is generated per vertex as a
+plane equation, s = p1 x + p2 y + p3 z + p4, here s = 1.5 y: the distance
+from the plane y = 0, so the stripes run horizontally.
+
+With `GL_OBJECT_LINEAR` the plane is in object coordinates: the stripes
+are painted on the teapot and turn with it (left column).  With
+`GL_EYE_LINEAR` the plane is in eye coordinates, fixed relative to the
+viewer: the teapot turns *through* the stripes (right column).  The eye
+plane is transformed by the inverse of the modelview matrix current when
+glTexGen is called, here the identity.
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl.GL import *
+from texgl.GLU import *
+from texgl.GLUT import *
+
+S = 256                                   # panel size in pixels
+ctx = texgl.Context(2 * S, 2 * S)
+glClearColor(0.12, 0.12, 0.15, 1)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glEnable(GL_DEPTH_TEST)
+
+# 1D texture: 32 texels, 4 red then 28 green; NEAREST, repeated along s.
+stripes = np.zeros((32, 3), np.uint8)
+stripes[:4] = (255, 40, 30)
+stripes[4:] = (40, 190, 70)
+tex = glGenTextures(1)
+glBindTexture(GL_TEXTURE_1D, tex)
+glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 32, 0, GL_RGB, GL_UNSIGNED_BYTE, stripes)
+glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
+glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_REPEAT)
+glEnable(GL_TEXTURE_1D)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+
+glEnable(GL_LIGHTING)
+glEnable(GL_LIGHT0)
+glLightfv(GL_LIGHT0, GL_POSITION, (-0.4, 0.7, 1.0, 0.0))
+glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (1, 1, 1, 1))
+glEnable(GL_NORMALIZE)
+
+plane = (0.0, 1.5, 0.0, 0.0)              # s = 1.5 y
+glMatrixMode(GL_MODELVIEW)
+glLoadIdentity()                          # the eye plane is taken under this matrix
+glTexGenfv(GL_S, GL_OBJECT_PLANE, plane)
+glTexGenfv(GL_S, GL_EYE_PLANE, plane)
+glEnable(GL_TEXTURE_GEN_S)
+
+for row, angle in enumerate((0, 40)):
+    for col, mode in enumerate((GL_OBJECT_LINEAR, GL_EYE_LINEAR)):
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, mode)
+        glViewport(col * S, (1 - row) * S, S, S)
+        glMatrixMode(GL_PROJECTION)
+        glLoadIdentity()
+        gluPerspective(30, 1, 1, 20)
+        glMatrixMode(GL_MODELVIEW)
+        glLoadIdentity()
+        glTranslatef(0, 0, -7)
+        glRotatef(15, 1, 0, 0)
+        glRotatef(-30 + angle, 0, 0, 1)   # turn the teapot about the view axis
+        glRotatef(20, 0, 1, 0)
+        glFrontFace(GL_CW)                # the teapot's patches wind clockwise
+        glutSolidTeapot(1.0)
+        glFrontFace(GL_CCW)
+
+ctx.save("texgen_linear.png")
+''')
+
+SPHERE_MAP = Figure(
+    name="sphere_map",
+    title="GL_SPHERE_MAP: a chrome teapot from one picture",
+    panels=("the sphere map image", "SPHERE_MAP on a teapot", "SPHERE_MAP on a torus"),
+    text="""
+A sphere map is the picture of a mirror ball seen from far away: the whole
+environment squeezed into a disc, the direction straight behind the viewer
+on its rim.  `GL_SPHERE_MAP` texgen reflects the eye vector off each
+vertex normal, r = u - 2 (n . u) n, and turns r into the (s, t) where a
+mirror ball shows that direction (spec section 2.11.4).  MODULATE with a
+white lit material adds a little shading.
+
+The sphere map image (left) is computed with `texgl.envmap` from a sky,
+a sun and a checkered ground given as a function of direction.  A sphere
+map belongs to one viewing direction: the reflection does not change when
+the camera moves, and the rim, where many directions share few texels, is
+blurred and distorted.  Cube maps (next figure) have neither limitation.
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl import envmap
+from texgl.GL import *
+from texgl.GLU import *
+from texgl.GLUT import *
+
+S = 256                                   # panel size in pixels
+ctx = texgl.Context(3 * S, S)
+glClearColor(0.12, 0.12, 0.15, 1)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glEnable(GL_DEPTH_TEST)
+''' + _ENVIRONMENT + '''
+cube = environment(envmap.directions("cube", 128))           # (6, 128, 128, 3)
+sphere = envmap.cube_to_sphere(cube, 256)                     # (256, 256, 3)
+sphere = (255 * sphere).round().astype(np.uint8)
+
+tex = glGenTextures(1)
+glBindTexture(GL_TEXTURE_2D, tex)
+glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 256, 256, GL_RGB, GL_UNSIGNED_BYTE, sphere)
+glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
+glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
+glEnable(GL_TEXTURE_2D)
+
+# Left: the image itself.
+glViewport(0, 0, S, S)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+glBegin(GL_QUADS)
+glTexCoord2f(0, 0); glVertex2f(-0.95, -0.95)
+glTexCoord2f(1, 0); glVertex2f(0.95, -0.95)
+glTexCoord2f(1, 1); glVertex2f(0.95, 0.95)
+glTexCoord2f(0, 1); glVertex2f(-0.95, 0.95)
+glEnd()
+
+glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
+glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
+glEnable(GL_TEXTURE_GEN_S)
+glEnable(GL_TEXTURE_GEN_T)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+glEnable(GL_LIGHTING)
+glEnable(GL_LIGHT0)
+glLightfv(GL_LIGHT0, GL_POSITION, (-0.4, 0.7, 1.0, 0.0))
+glLightfv(GL_LIGHT0, GL_AMBIENT, (0.5, 0.5, 0.5, 1.0))
+glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.9, 0.9, 0.9, 1))
+glEnable(GL_NORMALIZE)
+
+for i in (1, 2):
+    glViewport(i * S, 0, S, S)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(30, 1, 1, 20)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0, 0, -6)
+    glRotatef(20, 1, 0, 0)
+    glRotatef(-30, 0, 1, 0)
+    if i == 1:
+        glFrontFace(GL_CW)                # the teapot's patches wind clockwise
+        glutSolidTeapot(1.2)
+        glFrontFace(GL_CCW)
+    else:
+        glRotatef(-60, 1, 0, 0)
+        glutSolidTorus(0.45, 1.1, 32, 64)
+
+ctx.save("sphere_map.png")
+''')
+
+CUBE_TEXGEN = Figure(
+    name="normal_reflection_map",
+    title="GL_NORMAL_MAP and GL_REFLECTION_MAP with a cube map",
+    panels=("the cube map, unfolded", "GL_NORMAL_MAP", "GL_REFLECTION_MAP"),
+    text="""
+Cube maps are looked up with a direction (s, t, r), and two texgen modes
+make one per vertex: `GL_NORMAL_MAP` gives the eye-space normal n and
+`GL_REFLECTION_MAP` the reflected eye vector r = u - 2 (n . u) n.  The six
+faces are computed with `texgl.envmap` from the same environment as the
+sphere map.  The left panel unfolds the cube as seen from its centre (-X,
+-Z, +X, +Z in a row, +Y above, -Y below), drawn by giving every vertex of a
+grid its viewing direction as (s, t, r): the face a direction falls on is
+chosen by the GL, by its largest component (spec section 3.8.6).
+
+NORMAL_MAP shows the environment in the direction the surface faces: a
+diffuse "irradiance" look, here without blurring.  REFLECTION_MAP is a
+mirror.  Both are in eye coordinates; with a moving camera the texture
+matrix turns them back into the world (see the dynamic cube map below).
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl import envmap
+from texgl.GL import *
+from texgl.GLU import *
+
+S = 256                                   # panel size in pixels
+ctx = texgl.Context(3 * S, S)
+glClearColor(0.12, 0.12, 0.15, 1)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glEnable(GL_DEPTH_TEST)
+''' + _ENVIRONMENT + '''
+faces = environment(envmap.directions("cube", 64))            # +X, -X, +Y, -Y, +Z, -Z
+faces = (255 * faces).round().astype(np.uint8)
+tex = glGenTextures(1)
+glBindTexture(GL_TEXTURE_CUBE_MAP, tex)
+glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+for f in range(6):
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB, 64, 64, 0, GL_RGB,
+                 GL_UNSIGNED_BYTE, faces[f])
+for wrap in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R):
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE)
+glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
+glEnable(GL_TEXTURE_CUBE_MAP)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+
+# Left: the cube unfolded as seen from inside.  Each cell is a camera
+# (forward, up); a point (a, b) of the cell looks along forward + a right + b up,
+# and that direction is the texture coordinate (s, t, r): the GL picks the face.
+glViewport(0, 0, S, S)
+glMatrixMode(GL_PROJECTION)
+glOrtho(-0.1, 4.1, -1.05, 3.05, -1, 1)
+glMatrixMode(GL_MODELVIEW)
+cells = {(0, 1): ((-1, 0, 0), (0, 1, 0)), (1, 1): ((0, 0, -1), (0, 1, 0)),
+         (2, 1): ((1, 0, 0), (0, 1, 0)), (3, 1): ((0, 0, 1), (0, 1, 0)),
+         (1, 2): ((0, 1, 0), (0, 0, 1)), (1, 0): ((0, -1, 0), (0, 0, -1))}
+steps = np.linspace(-1.0, 1.0, 9)
+for (cx, cy), (forward, up) in cells.items():
+    forward, up = np.array(forward, float), np.array(up, float)
+    right = np.cross(forward, up)
+    glBegin(GL_QUADS)
+    for j in range(8):
+        for i in range(8):
+            for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                a, b = steps[i + di], steps[j + dj]
+                glTexCoord3fv(forward + a * right + b * up)
+                glVertex2f(cx + (a + 1) / 2, cy + (b + 1) / 2)
+    glEnd()
+
+for i, mode in ((1, GL_NORMAL_MAP), (2, GL_REFLECTION_MAP)):
+    for coord, cap in ((GL_S, GL_TEXTURE_GEN_S), (GL_T, GL_TEXTURE_GEN_T),
+                       (GL_R, GL_TEXTURE_GEN_R)):
+        glTexGeni(coord, GL_TEXTURE_GEN_MODE, mode)
+        glEnable(cap)
+    glViewport(i * S, 0, S, S)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(30, 1, 1, 20)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0, 0, -5)
+    glRotatef(-70, 1, 0, 0)
+    quadric = gluNewQuadric()
+    gluSphere(quadric, 1.2, 48, 32)
+
+ctx.save("normal_reflection_map.png")
+''')
+
+CHAPTER = Chapter(
+    key="texgen",
+    title="Texture coordinate generation",
+    intro="""
+Instead of giving texture coordinates with every vertex, the GL can compute
+them from the vertex position or normal (glTexGen, spec section 2.11.4).
+Planes give stripes and projections; the sphere, normal and reflection maps
+give environment mapping.
+""",
+    figures=(TEXGEN_LINEAR, SPHERE_MAP, CUBE_TEXGEN),
+)
