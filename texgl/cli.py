@@ -4,7 +4,7 @@
 
     texgl list [--tag TAG]            scene names (with size, tags, description)
     texgl render SCENE -o out.png     render one registry scene on texgl
-    texgl gallery OUT/ [SCENE ...]    PNGs + index.html of the gallery scenes
+    texgl gallery OUT/ [NAME ...]     the texturing atlas (--catalogue: the scene catalogue)
     texgl run prog.py [args ...]      run a legacy PyOpenGL program on texgl
     texgl cache --info | --clear      show or empty texgl's cache directory
 
@@ -235,12 +235,60 @@ def _cmd_render(args) -> int:
     return 0
 
 
+def _gallery_size(text: str) -> int:
+    """argparse type of ``texgl gallery --size``: the atlas's panel edge in pixels."""
+    from .atlas import SIZE_RANGE
+    lo, hi = SIZE_RANGE
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number of pixels {lo}..{hi}, "
+                                         f"not {text!r}") from None
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"must be {lo}..{hi} pixels, not {value}")
+    return value
+
+
 def _cmd_gallery(args) -> int:
-    from .gallery import build_gallery
-    index, failed = build_gallery(args.out_dir, names=args.scenes or None)
-    print(index)
-    if failed:
-        print(f"texgl gallery: {failed} scene(s) failed to render (see {index})", file=sys.stderr)
+    if args.catalogue:
+        if args.compare_mesa:
+            print("texgl gallery: --compare-mesa is for the atlas; the catalogue's scenes are "
+                  "compared with Mesa by the test suite (tests/differential)", file=sys.stderr)
+            return 2
+        from .gallery import build_gallery
+        try:
+            index, failed = build_gallery(args.out_dir, names=args.names or None)
+        except KeyError as e:
+            print(f"texgl gallery --catalogue: {e.args[0]}", file=sys.stderr)
+            return 2
+        print(index)
+        if failed:
+            print(f"texgl gallery: {failed} scene(s) failed to render (see {index})",
+                  file=sys.stderr)
+            return 1
+        return 0
+    from .atlas import build_atlas
+    if args.compare_mesa:
+        from .atlas import _mesa
+        try:
+            _mesa.available()
+        except _mesa.MesaUnavailable as e:
+            print(f"texgl gallery: no Mesa comparison: {e}; rendering the atlas without it",
+                  file=sys.stderr)
+            args.compare_mesa = False
+    try:
+        result = build_atlas(args.out_dir, size=args.size, names=args.names or None,
+                             compare_mesa=args.compare_mesa)
+    except ValueError as e:
+        print(str(e), file=sys.stderr)
+        return 2
+    print(result.index)
+    if result.mesa_failures:
+        print(f"texgl gallery: {len(result.mesa_failures)} figure(s) could not be drawn on "
+              f"Mesa: {', '.join(result.mesa_failures)} (see {result.index})", file=sys.stderr)
+    if result.failures:
+        print(f"texgl gallery: {len(result.failures)} figure(s) failed to render: "
+              f"{', '.join(result.failures)} (see {result.index})", file=sys.stderr)
         return 1
     return 0
 
@@ -303,9 +351,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", help="output PNG (default SCENE.png)")
     p.add_argument("--scale", type=int, default=1, help="nearest-neighbour upscaling factor")
     p.set_defaults(func=_cmd_render)
-    p = sub.add_parser("gallery", help="render the gallery (PNGs + index.html)")
-    p.add_argument("out_dir")
-    p.add_argument("scenes", nargs="*", help="scene names (default: all gallery scenes)")
+    p = sub.add_parser(
+        "gallery", help="render the texturing atlas (or the conformance catalogue)",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Render the texturing atlas into OUT/: index.html and one PNG per figure, "
+                    "each figure with the complete program that drew it.",
+        epilog="examples:\n"
+               "  texgl gallery gallery/                       the atlas, 256-pixel panels\n"
+               "  texgl gallery --size 128 out/ minification   one chapter, small panels\n"
+               "  texgl gallery --compare-mesa out/            beside Mesa (PyOpenGL + OSMesa)\n"
+               "  texgl gallery --catalogue cat/                every conformance scene\n"
+               "environment: TEXGL_PROGRESS=0 hides the progress bar.")
+    p.add_argument("out_dir", metavar="OUT", help="output directory (created)")
+    p.add_argument("names", nargs="*", metavar="NAME",
+                   help="atlas figures or chapters (default: all); with --catalogue, scene names")
+    p.add_argument("--catalogue", action="store_true",
+                   help="the conformance catalogue: every gallery scene of the registry")
+    p.add_argument("--compare-mesa", action="store_true",
+                   help="also run each atlas program on Mesa softpipe (and llvmpipe) through "
+                        "PyOpenGL and show the difference")
+    p.add_argument("--size", type=_gallery_size, default=256, metavar="N",
+                   help="atlas panel size in pixels, 32..512 (default 256)")
     p.set_defaults(func=_cmd_gallery)
     p = sub.add_parser("run", help="run a PyOpenGL program on texgl")
     p.add_argument("program")

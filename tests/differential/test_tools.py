@@ -86,7 +86,8 @@ def test_cli_render_and_gallery(tmp_path):
     out = tmp_path / "wrap.png"
     assert main(["render", "wrap_repeat_nearest", "-o", str(out)]) == 0
     assert Image.open(out).size == (64, 64)
-    assert main(["gallery", str(tmp_path / "gal"), "wrap_repeat_nearest", "texenv_blend"]) == 0
+    assert main(["gallery", "--catalogue", str(tmp_path / "gal"), "wrap_repeat_nearest",
+                 "texenv_blend"]) == 0
     html = (tmp_path / "gal" / "index.html").read_text()
     assert "def texenv_blend(GL, GLU)" in html and "texenv_blend.png" in html
     assert (tmp_path / "gal" / "texenv_blend.png").is_file()

@@ -110,7 +110,7 @@ def venv(tmp_path_factory):
 def test_readme_commands_in_both_orders(venv):
     # README order: pip install . && texgl gallery ..., then pip install -e ".[test]".
     venv.pip_install(".")
-    _run([venv.texgl, "gallery", str(venv.root / "gallery1"), "scissor_clear_draw"], venv.work)
+    _run([venv.texgl, "gallery", "--size", "32", str(venv.root / "gallery1"), "magnify"], venv.work)
     assert (venv.root / "gallery1" / "index.html").exists()
     assert venv.stray_caches() == [], "the gallery wrote Numba caches into site-packages"
     venv.pip_install("-e", ".[test]")
@@ -118,7 +118,7 @@ def test_readme_commands_in_both_orders(venv):
     assert leftovers == [], f"pip install -e left files of the regular install: {leftovers[:5]}"
     venv.check_import_and_render(venv.src)
     # The other order: editable first, gallery, then a regular install over it.
-    _run([venv.texgl, "gallery", str(venv.root / "gallery2"), "scissor_clear_draw"], venv.work)
+    _run([venv.texgl, "gallery", "--size", "32", str(venv.root / "gallery2"), "magnify"], venv.work)
     assert not list(venv.src.rglob("*.nbi")), "the gallery wrote Numba caches into the source tree"
     venv.pip_install(".")
     venv.check_import_and_render(venv.site / "texgl")
@@ -167,7 +167,7 @@ def test_read_only_install(venv):
         assert "removed" in out and not fresh.exists()
         # A render and a gallery run from the read-only install change nothing in it.
         venv.check_import_and_render(pkg)
-        _run([venv.texgl, "gallery", str(venv.root / "gallery3"), "scissor_clear_draw"], venv.work)
+        _run([venv.texgl, "gallery", "--size", "32", str(venv.root / "gallery3"), "magnify"], venv.work)
         assert _snapshot(pkg) == before, "running texgl wrote into its installed package"
     finally:
         for p, m in modes.items():

@@ -61,6 +61,13 @@ def _select(names) -> list:
     wanted = []
     for n in names:
         chapter = next((c for c in CHAPTERS if c.key == n), None)
+        if chapter is None and n not in FIGURES:
+            import difflib
+            known = [c.key for c in CHAPTERS] + list(FIGURES)
+            close = difflib.get_close_matches(str(n), known, n=4)
+            hint = (f"did you mean {', '.join(close)}?" if close else
+                    f"the chapters are {', '.join(c.key for c in CHAPTERS)}")
+            raise ValueError(f"texgl atlas: no figure or chapter {n!r}; {hint}")
         wanted += list(chapter.figures) if chapter else [figure(n)]
     return [f for f in FIGURES.values() if f in wanted]
 
