@@ -1,8 +1,10 @@
 """Plain text to HTML for the atlas and catalogue pages.
 
-The texts use one markup only: words in backticks are code.  Docstrings of
-the scene modules also use reStructuredText roles (``:mod:`x```) and double
-backticks; those become code as well, so no raw markup reaches the page.
+The texts use two marks only: words in backticks are code, and words in
+single asterisks (``*like this*``, no space inside the marks) are
+emphasised.  Docstrings of the scene modules also use reStructuredText roles
+(``:mod:`x```) and double backticks; those become code as well, so no raw
+markup reaches the page.
 """
 
 from __future__ import annotations
@@ -16,15 +18,23 @@ __all__ = ["inline", "paragraphs"]
 _CODE = re.compile(r"(?::[a-z]+:)?``(?P<a>[^`]+)``|(?::[a-z]+:)?`(?P<b>[^`]+)`")
 
 
+# *word* or *a few words*: no space just inside the asterisks, none of them doubled.
+_EMPHASIS = re.compile(r"(?<![\w*])\*(?=[^\s*])([^*]*?[^\s*])\*(?![\w*])")
+
+
+def _prose(text: str) -> str:
+    return _EMPHASIS.sub(r"<em>\1</em>", html.escape(text))
+
+
 def inline(text: str) -> str:
-    """Escape ``text`` for HTML and turn backticked words into ``<code>``."""
+    """Escape ``text`` for HTML; backticked words become ``<code>``, ``*words*`` ``<em>``."""
     out, pos = [], 0
     for m in _CODE.finditer(text):
-        out.append(html.escape(text[pos:m.start()]))
+        out.append(_prose(text[pos:m.start()]))
         word = m.group("a") or m.group("b")
         out.append(f"<code>{html.escape(word.lstrip('~'))}</code>")
         pos = m.end()
-    out.append(html.escape(text[pos:]))
+    out.append(_prose(text[pos:]))
     return "".join(out)
 
 
