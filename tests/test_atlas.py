@@ -223,3 +223,37 @@ def test_anisotropy_scenes_can_be_told_apart():
     imgs = [render_texgl(f"floor_anisotropic_{k}x").astype(int) for k in (1, 2, 4, 16)]
     for a, b in zip(imgs, imgs[1:]):
         assert np.mean(np.abs(a - b).max(axis=2) > 8) > 0.01
+
+
+def test_every_catalogue_program_is_complete():
+    """Every gallery scene's program parses, defines each name once, and defines or
+    imports every global name it uses (the run test above draws a sample of them)."""
+    import builtins
+
+    from texgl.scenes import REGISTRY
+    for name, sc in REGISTRY.items():
+        if not sc.gallery:
+            continue
+        tree = ast.parse(scene_program(sc))
+        defined = set(dir(builtins))
+        tops = []
+        for node in tree.body:
+            if isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+                tops.append(node.name)
+                defined.add(node.name)
+            elif isinstance(node, (ast.Import, ast.ImportFrom)):
+                defined |= {(a.asname or a.name).split(".")[0] for a in node.names}
+            elif isinstance(node, (ast.Assign, ast.AnnAssign, ast.AugAssign)):
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                defined |= {n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)}
+        assert len(tops) == len(set(tops)), name
+        local = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)
+                 and isinstance(n.ctx, ast.Store)}
+        local |= {a.arg for n in ast.walk(tree) if isinstance(n, ast.arguments)
+                  for a in n.args + n.kwonlyargs + n.posonlyargs}
+        local |= {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+        local |= {(a.asname or a.name).split(".")[0] for n in ast.walk(tree)
+                  if isinstance(n, (ast.Import, ast.ImportFrom)) for a in n.names}
+        used = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)
+                and isinstance(n.ctx, ast.Load)}
+        assert used <= defined | local, (name, sorted(used - defined - local))
