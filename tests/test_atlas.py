@@ -81,7 +81,9 @@ def test_page_has_no_raw_markup_or_dead_references(small_atlas):
     text = _visible_text((out / "index.html").read_text())
     for raw in ("``", ":mod:", ":func:", "REFERENCE.md", "`"):
         assert raw not in text, raw
-    assert not re.search(r"(?<![\w*])\*\w", text), "an *emphasis* mark was left raw"
+    prose = _visible_text(re.sub(r"<code>.*?</code>", "", (out / "index.html").read_text(),
+                                 flags=re.S))
+    assert not re.search(r"(?<![\w*])\*\w", prose), "an *emphasis* mark was left raw"
 
 
 def test_figures_are_documented_and_self_contained():

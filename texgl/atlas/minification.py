@@ -90,8 +90,9 @@ GL computed for each pixel (spec section 3.8.8).
 NEAREST and LINEAR never look at the levels: all white.
 `*_MIPMAP_NEAREST` rounds lambda to a level, so the floor falls into bands;
 `*_MIPMAP_LINEAR` mixes the two levels around lambda, so the colours blend.
-The bands are not straight: lambda depends on the direction in which the
-texture is squeezed most, which changes across the floor.
+The band edges have small steps: like Mesa's softpipe, texgl computes one
+lambda per 2x2 block of pixels, from the larger of the texture's two rates
+of change there, an approximation spec section 3.8.8 allows.
 
 The program prints what the levels cost: the chain 64 x 64, 32 x 32, ...,
 1 x 1 holds 1 + 1/4 + 1/16 + ... = 4/3 of level 0's texels, a third more
@@ -161,9 +162,9 @@ on the rings are finer than two texels, and some of them survive as false,
 wider rings (aliasing) instead of fading to their average.
 
 The program sums the bytes of every level as the GL reports them: 4/3 of
-level 0.  On a GPU that third is usually worth it (mipmapped textures are
-also faster to sample, the texels are read from a smaller area); on texgl
-the lookup cost is about the same with or without mipmaps.
+level 0.  That third more memory buys the filtering of the previous figures;
+on GPUs, whose texture caches like nearby texels, mipmapped textures are also
+faster to sample when minified.
 """,
     code='''
 import numpy as np

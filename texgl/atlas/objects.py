@@ -49,9 +49,10 @@ With `gluQuadricTexture(q, GL_TRUE)` the GLU quadrics send texture
 coordinates with their vertices.  The test texture makes them readable: red
 grows with s, green with t, lines every 1/8, the white dot at (1/4, 1/4).
 
-* gluSphere: s goes once around the z axis, starting at the back (-y) and
-  running counter-clockwise seen from +z; t runs from 0 at the -z pole to 1
-  at the +z pole.  The sphere here is turned so that +z points up.
+* gluSphere: s goes once around the z axis, from 0 at +y, counter-clockwise
+  seen from +z (SGI's GLU starts the angle at +y and sets s = 1 - i/slices);
+  t runs from 0 at the -z pole to 1 at the +z pole.  The sphere here is
+  turned so that +z points up.
 * gluCylinder: s around as for the sphere, t from 0 at the base (z = 0) to 1
   at the top (z = height).
 * gluDisk and gluPartialDisk: the texture is laid flat over the disk,
