@@ -8,6 +8,11 @@ SOLID = Figure(
     panels=("a 2D wood image on the teapot's own (s, t)", "solid wood: a 3D texture, texgen (x, y, z)",
             "solid marble", "solid blocks on a sphere"),
     columns=2,
+    mesa_note="""
+The scattered pixels in the difference are on the 3D-textured objects only:
+softpipe samples a few pixels per row far from the interpolated (s, t, r)
+(see the 3D textures chapter); llvmpipe agrees with texgl on them.
+""",
     text="""
 A *solid texture* (Peachey; Perlin, SIGGRAPH 1985) is a function of the
 point in space, not of the surface coordinates: the object looks carved out
