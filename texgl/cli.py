@@ -5,7 +5,7 @@
     texgl --version
     texgl list [--tag TAG] [-v]             scene names (with size, tags, description)
     texgl render SCENE [--size WxH] [-o out.png] [--scale N]
-    texgl gallery OUT/ [SCENE ...]          PNGs + index.html of the gallery scenes
+    texgl gallery OUT/ [NAME ...]           the texturing atlas (--catalogue: the scene catalogue)
     texgl run [--frames N] [--fps F] [--size WxH] [--keys SPEC] [--output PATH] prog.py [args]
     texgl view [--size WxH] prog.py [args]  the same program in a Tk window
     texgl cache --info | --clear            show or empty texgl's cache directory
@@ -311,19 +311,67 @@ def _batch_cli(command: str):
     return cli
 
 
+def _gallery_size(text: str) -> int:
+    """argparse type of ``texgl gallery --size``: the atlas's panel edge in pixels."""
+    from .atlas import SIZE_RANGE
+    lo, hi = SIZE_RANGE
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number of pixels {lo}..{hi}, "
+                                         f"not {text!r}") from None
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"must be {lo}..{hi} pixels, not {value}")
+    return value
+
+
 def _cmd_gallery(args) -> int:
     if args.scheduler or args.workers is not None:
+        if not args.catalogue:
+            print("texgl gallery: --scheduler and --workers render the conformance catalogue "
+                  "on a Dask cluster: add --catalogue", file=sys.stderr)
+            return 2
         cli = _batch_cli("gallery")
         return 2 if cli is None else cli.cmd_gallery(args)
-    from .gallery import build_gallery
+    if args.catalogue:
+        if args.compare_mesa:
+            print("texgl gallery: --compare-mesa is for the atlas; the catalogue's scenes are "
+                  "compared with Mesa by the test suite (tests/differential)", file=sys.stderr)
+            return 2
+        from .gallery import build_gallery
+        try:
+            index, failed = build_gallery(args.out_dir, names=args.names or None)
+        except KeyError as e:
+            print(f"texgl gallery --catalogue: {e.args[0]}", file=sys.stderr)
+            return 2
+        print(index)
+        if failed:
+            print(f"texgl gallery: {failed} scene(s) failed to render (see {index})",
+                  file=sys.stderr)
+            return 1
+        return 0
+    from .atlas import build_atlas
+    if args.compare_mesa:
+        from .atlas import _mesa
+        try:
+            _mesa.available()
+        except _mesa.MesaUnavailable as e:
+            print(f"texgl gallery: no Mesa comparison: {e}; rendering the atlas without it",
+                  file=sys.stderr)
+            args.compare_mesa = False
     try:
-        index, failed = build_gallery(args.out_dir, names=args.scenes or None)
+        result = build_atlas(args.out_dir, size=args.size, names=args.names or None,
+                             compare_mesa=args.compare_mesa)
     except ValueError as e:
-        print(f"texgl gallery: {str(e).removeprefix('build_gallery: ')}", file=sys.stderr)
+        print(str(e), file=sys.stderr)
         return 2
-    print(index)
-    if failed:
-        print(f"texgl gallery: {failed} scene(s) failed to render (see {index})", file=sys.stderr)
+    print(result.index)
+    if result.mesa_failures:
+        print(f"texgl gallery: {len(result.mesa_failures)} figure(s) could not be drawn on "
+              f"Mesa: {', '.join(result.mesa_failures)} (see {result.index})", file=sys.stderr)
+    if result.failures:
+        print(f"texgl gallery: {len(result.failures)} figure(s) failed to render: "
+              f"{', '.join(result.failures)} (see {result.index})", file=sys.stderr)
         return 1
     return 0
 
@@ -654,11 +702,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scale", type=_scale_arg, default=1, metavar="N",
                    help="enlarge the image N times, nearest neighbour (1..64; default 1)")
     p.set_defaults(func=_cmd_render)
-
-    p = sub.add_parser("gallery", help="render the gallery (PNGs + index.html)")
-    p.add_argument("out_dir")
-    p.add_argument("scenes", nargs="*", help="scene names (default: all gallery scenes)")
-    g = p.add_argument_group("render on a Dask cluster (needs texgl[batch]; default: in this process)")
+    p = sub.add_parser(
+        "gallery", help="render the texturing atlas (or the conformance catalogue)",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Render the texturing atlas into OUT/: index.html and one PNG per figure, "
+                    "each figure with the complete program that drew it.",
+        epilog="examples:\n"
+               "  texgl gallery gallery/                       the atlas, 256-pixel panels\n"
+               "  texgl gallery --size 128 out/ minification   one chapter, small panels\n"
+               "  texgl gallery --compare-mesa out/            beside Mesa (PyOpenGL + OSMesa)\n"
+               "  texgl gallery --catalogue cat/                every conformance scene\n"
+               "environment: TEXGL_PROGRESS=0 hides the progress bar.")
+    p.add_argument("out_dir", metavar="OUT", help="output directory (created)")
+    p.add_argument("names", nargs="*", metavar="NAME",
+                   help="atlas figures or chapters (default: all); with --catalogue, scene names")
+    p.add_argument("--catalogue", action="store_true",
+                   help="the conformance catalogue: every gallery scene of the registry")
+    p.add_argument("--compare-mesa", action="store_true",
+                   help="also run each atlas program on Mesa softpipe (and llvmpipe) through "
+                        "PyOpenGL and show the difference")
+    p.add_argument("--size", type=_gallery_size, default=256, metavar="N",
+                   help="atlas panel size in pixels, 32..512 (default 256)")
+    g = p.add_argument_group("the catalogue on a Dask cluster (with --catalogue; needs texgl[batch])")
     g.add_argument("--scheduler", metavar="ADDR",
                    help="address of a running Dask scheduler, e.g. tcp://host:8786")
     g.add_argument("--workers", type=int, metavar="N", help="start a local cluster of N workers")

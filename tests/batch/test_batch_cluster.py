@@ -403,7 +403,7 @@ def test_cli_programs_and_gallery_on_a_scheduler(address, programs, tmp_path, ca
     assert "1 done, 0 failed" in capsys.readouterr().out
 
     g = tmp_path / "g"
-    assert cli.main(["gallery", str(g), *GALLERY_SCENES, "--scheduler", address]) == 0
+    assert cli.main(["gallery", "--catalogue", str(g), *GALLERY_SCENES, "--scheduler", address]) == 0
     _check_gallery(g)
 
 

@@ -105,18 +105,18 @@ def cmd_programs(args) -> int:
 
 
 def cmd_gallery(args) -> int:
-    """``texgl gallery OUT/ --scheduler ADDR`` (or ``--workers N``)."""
+    """``texgl gallery --catalogue OUT/ --scheduler ADDR`` (or ``--workers N``)."""
     import time
 
     from texgl.gallery import build_gallery
     t0 = time.perf_counter()
     try:
         client = _client(args)
-        index, failed = build_gallery(args.out_dir, names=args.scenes or None, client=client,
+        index, failed = build_gallery(args.out_dir, names=args.names or None, client=client,
                                       workers=args.workers, progress=True)
     except USAGE_ERRORS as e:
         return _usage("gallery", e)
-    n = len(args.scenes) if args.scenes else None
+    n = len(args.names) if args.names else None
     seconds = time.perf_counter() - t0
     if n is None:
         from texgl.scenes import REGISTRY
