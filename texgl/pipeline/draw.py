@@ -109,13 +109,13 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
             float(params.point_size), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
-                       scene.info, scene.box, scene.planes)
+                       scene.info, scene.box, scene.planes, _links())
     if n < 0:
         # The frame's arrays are full: grow them (or run the frame) and draw again.
         scene.reserve(-n, words)
         row = scene.state_row(backend_state(params, fb))
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
-                           scene.geom, scene.info, scene.box, scene.planes)
+                           scene.geom, scene.info, scene.box, scene.planes, _links())
     scene.commit(n, words)
 
 
@@ -201,6 +201,12 @@ def front_end_constants(params: DrawParams) -> tuple:
     needs_normals, lighting, units, rflags, vp, dr = _static_constants(params)
     mv = params.modelview
     proj = params.projection
+    # The stage kernels take C-ordered matrices (kernels/frontend.py's signatures);
+    # a loaded transposed matrix may arrive in Fortran order.
+    if not mv.flags.c_contiguous:
+        mv = np.ascontiguousarray(mv)
+    if not proj.flags.c_contiguous:
+        proj = np.ascontiguousarray(proj)
     if needs_normals:
         nm, rescale, nm3, rescale64 = _matrix_derived(
             params, "normals", (mv,),
@@ -353,10 +359,20 @@ def raster_position(position: np.ndarray, record: np.ndarray, params: DrawParams
     rec = np.ascontiguousarray(np.asarray(record, np.float32).reshape(1, -1))
     with np.errstate(all="ignore"):
         win, attrs, _, _, points, _ = FE.process(0, _ONE_POINT, _ONE_POINT_STARTS, pos, rec,
-                                                 *front_end_constants(params))
+                                                 *front_end_constants(params), _links())
     if points.shape[0] == 0:
         return False, None, attrs[0]
     return True, win[0], attrs[0]
+
+
+_LINKS = []
+
+
+def _links() -> np.ndarray:
+    """The front end's entry points (kernels/frontend.links), looked up once."""
+    if not _LINKS:
+        _LINKS.append(FE.links())
+    return _LINKS[0]
 
 
 _ONE_POINT = np.zeros(1, np.int64)

@@ -27,13 +27,15 @@ threads.
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import numba
 from numba import typed, types
 
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
-from .kernels.tile import execute_parallel, execute_serial
+from .kernels.tile import SHADE, _shade_batch, execute_lane, links
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -259,9 +261,38 @@ class Scene:
         state_t = (self.state_i, self.state_f)
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, fb.config)
         tex = self._texture_list()
-        run = execute_serial if serial else execute_parallel
-        run(lane_start, lane_tiles, scene_t, state_t, fb_t, tex)
+        shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
+        link = _links()
+        if serial:
+            execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
+        else:
+            lanes = [lane_tiles[lane_start[i]:lane_start[i + 1]]
+                     for i in range(lane_start.shape[0] - 1)]
+            futures = [_pool().submit(execute_lane, lane, scene_t, state_t, fb_t, tex, shaders,
+                                      link) for lane in lanes if lane.shape[0]]
+            for f in futures:
+                f.result()
         self._reset()
+
+
+_POOL = None
+_LINKS = None
+
+
+def _pool() -> ThreadPoolExecutor:
+    """The threads that run lanes (the tile kernel releases the GIL)."""
+    global _POOL
+    if _POOL is None:
+        _POOL = ThreadPoolExecutor(max_workers=numba.config.NUMBA_NUM_THREADS,
+                                   thread_name_prefix="texgl-tiles")
+    return _POOL
+
+
+def _links() -> np.ndarray:
+    global _LINKS
+    if _LINKS is None:
+        _LINKS = links()
+    return _LINKS
 
 
 class BackendState:

@@ -17,31 +17,90 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .primitives import RUN_FILL, RUN_LINES, line_stage, point_stage, triangle_stage
+from .link import KernelSignature
+from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
+                         clip_triangles, line_stage, point_stage, triangle_stage)
 from .setup import setup_lines, setup_points, setup_triangles
 from .vertex import vertex_stage
+
+# The stages are called through their addresses (kernels/link.py), so each
+# compiles once instead of again inside every caller.
+_C1 = {t: f"{t}[::1]" for t in ("int64", "float64", "float32", "int8", "int32", "boolean")}
+_C2 = {t: f"{t}[:, ::1]" for t in ("int64", "float64", "float32", "int32")}
+_C3 = "float64[:, :, ::1]"
+_RUNS = (f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['int64']}, {_C2['int64']}, "
+         f"{_C1['int64']}, {_C2['int64']}))")
+_VERTEX_ARGS = (f"{_C2['float64']}, {_C2['float32']}, {_C2['float64']}, {_C2['float64']}, "
+                f"{_C2['float32']}, float32, {_C2['float64']}, float64, {_C2['float32']}, "
+                f"{_C2['int64']}, {_C2['float32']}, {_C1['float32']}, {_C1['int64']}, "
+                f"{_C1['int64']}, {_C2['int64']}, {_C3}, {_C3}, {_C3}")
+VERTEX = KernelSignature.parse("vertex stage", (
+    f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['float32']}))({_VERTEX_ARGS})"))
+TRIANGLES = KernelSignature.parse("triangle stage", (
+    f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
+    f"{_C2['float32']}, {_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, "
+    "int64)"))
+LINES = KernelSignature.parse("line stage", (
+    f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
+    f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64)"))
+POINTS = KernelSignature.parse("point stage", (
+    f"{_RUNS}({_C1['int64']}, {_C2['float64']}, {_C2['float32']}, {_C2['float64']}, "
+    f"{_C1['float64']}, {_C1['float64']})"))
+RECORD = KernelSignature.parse("primitive set-up", (
+    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
+    f"{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, float64, "
+    f"int64, int64, {_C1['int64']}, int64, int64, int64, {_C1['int8']}, {_C1['int32']}, "
+    f"{_C2['float64']}, {_C2['int64']}, {_C2['int32']}, {_C1['float64']})"))
+_vertex = VERTEX.call
+_triangles = TRIANGLES.call
+_lines = LINES.call
+_points = POINTS.call
+_record = RECORD.call
+
+#: Entry points in ``links`` (:func:`links`).
+LINK_VERTEX = 0
+LINK_TRIANGLES = 1
+LINK_LINES = 2
+LINK_POINTS = 3
+LINK_RECORD = 4
+LINK_CLIP_TRIANGLES = 5
+LINK_CLIP_LINES = 6
 
 
 @njit(cache=True, error_model="numpy")
 def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
             model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-            rflags, planes, vp, depth_range):
-    """Vertex and primitive stages of one batch.
+            rflags, planes, vp, depth_range, links):
+    """Vertex and primitive stages of one batch (``links``: :func:`links`).
 
     The batch is consecutive segments of one ``kind`` (0 points, 1 lines,
     2 triangles): segment i is glBegin mode ``seg_modes[i]`` over vertices
     seg_starts[i]..seg_starts[i+1].  Returns ``(win, attrs, tris, lines, points,
     runs)`` (kernels/primitives.py).
     """
-    clip, attrs, back = vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64,
-                                     lights_f, lights_i, mats, model_ambient, lflags,
-                                     unit_cols, modes, obj_planes, eye_planes, tex_mats)
+    clip, attrs, back = _vertex(links[LINK_VERTEX])(
+        pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
+        model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats)
     if kind == 0:
-        return point_stage(seg_starts, clip, attrs, planes, vp, depth_range)
+        return _points(links[LINK_POINTS])(seg_starts, clip, attrs, planes, vp, depth_range)
     if kind == 1:
-        return line_stage(seg_modes, seg_starts, clip, attrs, rflags, planes, vp, depth_range)
-    return triangle_stage(seg_modes, seg_starts, clip, attrs, back, rflags, planes, vp,
-                          depth_range)
+        return _lines(links[LINK_LINES])(seg_modes, seg_starts, clip, attrs, rflags, planes, vp,
+                                        depth_range, links[LINK_CLIP_LINES])
+    return _triangles(links[LINK_TRIANGLES])(seg_modes, seg_starts, clip, attrs, back, rflags,
+                                            planes, vp, depth_range, links[LINK_CLIP_TRIANGLES])
+
+
+def links() -> np.ndarray:
+    """The entry points :func:`process` and :func:`draw` call (compiled on first use)."""
+    out = np.empty(7, np.int64)
+    out[LINK_VERTEX] = VERTEX.address(vertex_stage)
+    out[LINK_TRIANGLES] = TRIANGLES.address(triangle_stage)
+    out[LINK_LINES] = LINES.address(line_stage)
+    out[LINK_POINTS] = POINTS.address(point_stage)
+    out[LINK_RECORD] = RECORD.address(record)
+    out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
+    out[LINK_CLIP_LINES] = CLIP_LINES.address(clip_lines)
+    return out
 
 
 @njit(cache=True, error_model="numpy")
@@ -176,8 +235,8 @@ def _needs(runs, wide):
 def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
          lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
          tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_size, hs, width,
-         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words):
-    """:func:`process` then :func:`record` into the frame's arrays.
+         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links):
+    """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`links`).
 
     Returns ``(primitives, plane words)`` written, or ``(-primitives needed,
     plane words needed)`` with nothing written when the arrays lack room.
@@ -185,13 +244,13 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
     win, attrs, tris, lines, points, runs = process(
         kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
-        tex_mats, rflags, planes, vp, depth_range)
+        tex_mats, rflags, planes, vp, depth_range, links)
     prims = _needs(runs, line_width > 1.0)
     words = prims * 3 * (attrs.shape[1] + 2)
     if prims == 0:
         return 0, 0
     if start + prims > kinds.shape[0] or pstart + words > plane_words.shape[0]:
         return -prims, words
-    return record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
-                  kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes,
-                  plane_words)
+    return _record(links[LINK_RECORD])(
+        win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
+        kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words)

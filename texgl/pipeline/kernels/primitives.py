@@ -16,6 +16,7 @@ import numpy as np
 from numba import njit
 
 from .clip import clip_triangle_polygons
+from .link import KernelSignature
 
 # glBegin modes (texgl.pipeline.modes.Primitive)
 P_POINTS = 0
@@ -224,7 +225,7 @@ def outcodes(clip, planes):
     return dist, code, unusable
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clip_triangles(clip, attrs, tris, flags, planes):
     """Triangles inside pass through, straddlers are clipped (kernels/clip.py), the
     rest dropped; output in input order (pipeline/clip.clip_triangles documents
@@ -300,7 +301,7 @@ def clip_triangles(clip, attrs, tris, flags, planes):
     return clip2, attrs2, out, oflags, src
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clip_lines(clip, attrs, lines, planes):
     """Mesa's do_clip_line (pipeline/clip.clip_lines documents it): each outside end
     point moves by the largest t of the planes it is outside of; the segment
@@ -414,14 +415,28 @@ def _runs(r, kind, start, count):
     r[2] = count
 
 
-@njit(cache=True)
-def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range):
+# Clipping is called through its address (kernels/link.py): it compiles once,
+# not again inside each primitive stage.
+CLIP_TRIANGLES = KernelSignature.parse("triangle clipping", (
+    "Tuple((float64[:, ::1], float32[:, ::1], int64[:, ::1], boolean[:, ::1], int64[::1]))"
+    "(float64[:, ::1], float32[:, ::1], int64[:, ::1], boolean[:, ::1], float64[:, ::1])"))
+CLIP_LINES = KernelSignature.parse("line clipping", (
+    "Tuple((float64[:, ::1], float32[:, ::1], int64[:, ::1], int64[::1]))"
+    "(float64[:, ::1], float32[:, ::1], int64[:, ::1], float64[:, ::1])"))
+_clip_triangles = CLIP_TRIANGLES.call
+_clip_lines = CLIP_LINES.call
+
+
+@njit(cache=True, error_model="numpy")
+def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
+                   clipper):
     """Triangles of a batch to window-space runs (see the module docstring).
 
     Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
     filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
     polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
     the front faces' polygon mode first, then the back faces', when they differ.
+    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`).
     """
     n = clip.shape[0]
     base = attrs.shape[1]
@@ -441,7 +456,7 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
             if two:
                 cols[8 + q] = base + q
         clip, full, tris = provoke(clip, full, tris, cols)
-    clip2, attrs2, tris2, flags2, _ = clip_triangles(clip, full, tris, flags, planes)
+    clip2, attrs2, tris2, flags2, _ = _clip_triangles(clipper)(clip, full, tris, flags, planes)
     win = viewport(clip2, vp, depth_range)
     m = tris2.shape[0]
     front = np.empty(m, np.bool_)
@@ -555,21 +570,21 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     return win, out_attrs, out_tris, out_lines, out_pts, runs
 
 
-@njit(cache=True)
-def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range):
-    """Lines of a batch to a window-space run (as triangle_stage)."""
+@njit(cache=True, error_model="numpy")
+def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper):
+    """Lines of a batch to a window-space run (as triangle_stage; ``clipper``: :func:`clip_lines`)."""
     lines = assemble_lines(modes, starts)
     if rflags[RF_FLAT]:
         cols = np.arange(8)
         clip, attrs, lines = provoke(clip, attrs, lines, cols)
-    clip2, attrs2, lines2, _ = clip_lines(clip, attrs, lines, planes)
+    clip2, attrs2, lines2, _ = _clip_lines(clipper)(clip, attrs, lines, planes)
     win = viewport(clip2, vp, depth_range)
     runs = np.zeros((1, 3), np.int64)
     _runs(runs[0], RUN_LINES, 0, lines2.shape[0])
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def point_stage(starts, clip, attrs, planes, vp, depth_range):
     """Points of a batch: a point survives only if its vertex is inside (spec 2.12)."""
     n = starts[-1]

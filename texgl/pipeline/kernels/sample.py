@@ -26,7 +26,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from .link import KernelSignature
 
 from .layout import (STORAGE_CODES8, STORAGE_FLOAT, TB_DATA, TB_LEVELS, TB_LUT, TB_NLEVELS,
                      TB_STORAGE)
@@ -582,6 +583,29 @@ def _tap_rows(dims, n, x_row, y_row, z_row, taps, j):
         taps[j, i] = off + (z * h + y) * w + x if inside else np.int64(-1)
 
 
+def _a(dtype, ndim):
+    return types.Array(dtype, ndim, "C")
+
+
+#: :func:`sample_unit`'s argument types; shaders call it through its address.
+SAMPLE_UNIT = KernelSignature("texture sampling", types.none(
+    _a(types.uint32, 1), types.int64, types.int64, types.int64, types.int64, types.int64,
+    types.int64, types.boolean, types.boolean, _a(types.float32, 1), types.float32,
+    types.float32, types.float32, types.float32, types.float32, types.int64,
+    _a(types.float32, 1), _a(types.float32, 1), _a(types.float32, 1), _a(types.float32, 1),
+    _a(types.float32, 2), _a(types.float32, 2), _a(types.float32, 2), _a(types.int64, 2),
+    _a(types.float32, 3), types.int64))
+
+
+#: :func:`sample_levels`'s argument types; called through its address.
+SAMPLE_LEVELS = KernelSignature("texture filtering", types.none(
+    _a(types.uint32, 1), _a(types.float32, 1), types.int64, types.int64, types.int64,
+    types.int64, types.int64, _a(types.float32, 1), types.int64, _a(types.float32, 1),
+    _a(types.float32, 1), _a(types.float32, 1), _a(types.int64, 1), _a(types.int64, 2),
+    _a(types.float32, 2), _a(types.float32, 3), _a(types.float32, 2), types.int64))
+_levels = SAMPLE_LEVELS.call
+
+
 @njit(cache=True, error_model="numpy")
 def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
                   n, s, t, r, lvl, taps, wgt, vals, out, o):
@@ -776,7 +800,7 @@ SI_ROWS = SI_TAPS + TAP_ROWS
 
 @njit(cache=True, error_model="numpy")
 def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
-                 cls, s, t, r, out, sf, si, vals):
+                 cls, s, t, r, out, sf, si, vals, levels):
     """Sample the fragments whose class ``cls[i] == want`` at level ``sel_lvl[i]``,
     writing their colours into ``out[:, i]`` (compacted, sampled, scattered back)."""
     k = 0
@@ -791,7 +815,7 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
     if k == 0:
         return
     p = sf[SF_P1:SF_P1 + 4]
-    sample_levels(blob, fblob, dims, filt, ws, wt, wr, border, k,
+    _levels(levels)(blob, fblob, dims, filt, ws, wt, wr, border, k,
                   sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
                   sf[SF_WGT:SF_WGT + 3], vals, p, 0)
     for j in range(k):
@@ -803,14 +827,15 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
 @njit(cache=True, error_model="numpy")
 def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                 fmin_lod, fmax_lod, fbias, fswitch, fmax_aniso,
-                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals):
+                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals, levels):
     """Filter a texture at fragments 0..m-1 (spec 3.8.6-3.8.9, softpipe's rules).
 
     ``s_in``..``q_in`` are the interpolated (s, t, r, q) (float32 (B,)), ``dv``
     float32 (6, B) the derivatives d(s/q)/dx, d(t/q)/dx, d(r/q)/dx, d(s/q)/dy,
     d(t/q)/dy, d(r/q)/dy (only read when a level of detail is needed).
     Writes RGBA into ``out`` float32 (4, B).  ``sf``, ``si`` and ``vals``
-    (float32 (4, 8, B)) are scratch.
+    (float32 (4, 8, B)) are scratch; ``levels`` is the entry point of
+    :func:`sample_levels` (:data:`SAMPLE_LEVELS`).
 
     Steps: divide by q (as Mesa's lowered TXP: multiply by 1/q); pick the cube
     face; choose per fragment the level(s) and the image filter from lambda
@@ -840,7 +865,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
         for i in range(m):
             lvl0[i] = 0
     if single:
-        sample_levels(blob, fblob, dims, magf, ws, wt, wr, border, m, s, t, r,
+        _levels(levels)(blob, fblob, dims, magf, ws, wt, wr, border, m, s, t, r,
                       lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
         return
     if aniso and target == TEX_2D:
@@ -890,12 +915,12 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
             n_nearest += 1
     if n_nearest == 0 or n_nearest == m:
         f = NEAREST if n_nearest == m else LINEAR
-        sample_levels(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
+        _levels(levels)(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
                       lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
     else:
         for f in (NEAREST, LINEAR):
             _subset_pass(blob, fblob, dims, f, ws, wt, wr, border, m, lvl0, f,
-                         filt, s, t, r, out, sf, si, vals)
+                         filt, s, t, r, out, sf, si, vals, levels)
     if n_two == 0:
         return
     # The second level of *_MIPMAP_LINEAR, then lerp(frac(lod), level0, level1).
@@ -909,7 +934,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
             si[SI_LVL2, k] = lvl1[i]
             k += 1
     p = sf[SF_P1:SF_P1 + 4]
-    sample_levels(blob, fblob, dims, imgf, ws, wt, wr, border, k,
+    _levels(levels)(blob, fblob, dims, imgf, ws, wt, wr, border, k,
                   sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
                   sf[SF_WGT:SF_WGT + 3], vals, p, 0)
     for j in range(k):
@@ -922,13 +947,18 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
 BATCH = 128
 
 
+def levels_address() -> int:
+    """The entry point of :func:`sample_levels` (compiled on first use)."""
+    return SAMPLE_LEVELS.address(sample_levels)
+
+
 @njit(cache=True, error_model="numpy")
-def sample_stream(blob, ip, fp, coords, derivs, out):
+def sample_stream(blob, ip, fp, coords, derivs, out, levels):
     """Sample a fragment stream in batches (texture_sample.sample_texture's kernel).
 
     ``ip`` int64 (IP_COUNT,) and ``fp`` float32 (FP_COUNT,) describe the
     sampler, ``coords`` float32 (n, 4), ``derivs`` float32 (n, 6), ``out``
-    float32 (n, 4).
+    float32 (n, 4); ``levels`` is :func:`levels_address`.
     """
     n = coords.shape[0]
     q = np.empty((4, BATCH), np.float32)
@@ -949,7 +979,7 @@ def sample_stream(blob, ip, fp, coords, derivs, out):
         sample_unit(blob, ip[IP_TARGET], ip[IP_MIN_FILTER], ip[IP_MAG_FILTER], ip[IP_WRAP_S],
                     ip[IP_WRAP_T], ip[IP_WRAP_R], ip[IP_ANISO] != 0, ip[IP_SINGLE] != 0, border,
                     fp[FP_MIN_LOD], fp[FP_MAX_LOD], fp[FP_BIAS], fp[FP_SWITCH], fp[FP_MAX_ANISO],
-                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals)
+                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals, levels)
         for i in range(m):
             for c in range(4):
                 out[b0 + i, c] = res[c, i]

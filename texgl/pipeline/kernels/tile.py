@@ -36,7 +36,7 @@ Kernels see plain arrays only; record layouts are in ``kernels/layout.py``.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, types
 
 from .combine import (ROW_CONSTANT, ROW_PREVIOUS, ROW_PRIMARY, ROW_TEXTURE0, ROW_ZERO,
                       SRC_CONSTANT, SRC_PREVIOUS, SRC_PRIMARY, SRC_ROWS, SRC_TEXTURE,
@@ -58,9 +58,43 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
-from .sample import SF_ROWS, SI_ROWS, sample_unit
+from .link import KernelSignature
+from .sample import SAMPLE_UNIT, SF_ROWS, SI_ROWS, levels_address, sample_unit
 
 BATCH = 256
+
+
+def _a(dtype, ndim):
+    return types.Array(dtype, ndim, "C")
+
+
+#: A shader: one batch of fragments of one kind and state through texturing,
+#: the combiners, colour sum, fog and the per-fragment operations
+#: (:func:`_shade_batch`).  Called through its address (kernels/link.py).
+SHADE = KernelSignature("shader", types.none(
+    types.int64, _a(types.int64, 1), types.boolean, _a(types.int64, 1), _a(types.float32, 1),
+    types.int64, _a(types.int32, 2), _a(types.uint32, 1), _a(types.float64, 1),
+    _a(types.float64, 1), _a(types.float32, 2), types.ListType(_a(types.uint32, 1)),
+    _a(types.uint32, 2), _a(types.float32, 3), _a(types.uint32, 2), _a(types.uint8, 2),
+    types.int64, types.boolean, types.int64, _a(types.float64, 1), _a(types.float32, 3),
+    _a(types.float32, 2), _a(types.float32, 3), _a(types.float32, 3), _a(types.float32, 2),
+    _a(types.int64, 2), _a(types.float32, 3), _a(types.float64, 2), _a(types.uint8, 1),
+    _a(types.float32, 3), _a(types.uint32, 1), _a(types.int64, 1)))
+_shade = SHADE.call
+_sample = SAMPLE_UNIT.call
+
+#: The entry points shaders call, in ``links``.
+LINK_SAMPLE = 0
+LINK_LEVELS = 1
+N_LINKS = 2
+
+
+def links() -> np.ndarray:
+    """The ``links`` array: entry points of the stages shaders call (compiled on first use)."""
+    out = np.empty(N_LINKS, np.int64)
+    out[LINK_SAMPLE] = SAMPLE_UNIT.address(sample_unit)
+    out[LINK_LEVELS] = levels_address()
+    return out
 
 # framebuffer config (fb_t[5]): width, height, tile size, tiles across, tiles down, flags,
 # depth bits
@@ -556,7 +590,7 @@ def _compact(m, alive, pos, po, zq, fxy):
 @njit(cache=True, error_model="numpy")
 def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
                  color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc, dv, sf,
-                 sv, vals, fxy, alive, arg, words):
+                 sv, vals, fxy, alive, arg, words, links):
     """Shade fragments 0..m-1 (positions ``pos``) of primitives of one kind and
     state, in order, and write them.
 
@@ -637,13 +671,13 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         if si[ub + U_ON] == 0:
             continue
         fb = F_UNIT0 + u * FU_STRIDE
-        sample_unit(tex[si[ub + U_SLOT]], si[ub + U_TARGET], si[ub + U_MIN], si[ub + U_MAG],
+        _sample(links[LINK_SAMPLE])(tex[si[ub + U_SLOT]], si[ub + U_TARGET], si[ub + U_MIN], si[ub + U_MAG],
                     si[ub + U_WRAP_S], si[ub + U_WRAP_T], si[ub + U_WRAP_R],
                     si[ub + U_ANISO] != 0, si[ub + U_SINGLE] != 0,
                     sfl[fb + FU_BORDER:fb + FU_BORDER + 4], sfl[fb + FU_MIN_LOD],
                     sfl[fb + FU_MAX_LOD], sfl[fb + FU_BIAS], sfl[fb + FU_SWITCH],
                     sfl[fb + FU_MAX_ANISO], m, tc[u, 0], tc[u, 1], tc[u, 2], tc[u, 3], dv[u],
-                    src[ROW_TEXTURE0 + u], sf, sv, vals)
+                    src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS])
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
             _combine_unit(si, sfl, u, nunits, m, src, arg)
@@ -767,7 +801,7 @@ def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
 
 
 @njit(cache=True, error_model="numpy")
-def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
+def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
     """Run tile ``t``'s bin in order: clears and primitives.
 
     The covered pixels of consecutive primitives of one kind and state are
@@ -802,10 +836,11 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
         kind = prim_kind[p] if not last else np.int64(CLEAR)
         sidx = prim_state[p] if not last else np.int64(-1)
         if m and (last or kind != batch_kind or sidx != batch_state):
-            _shade_batch(batch_kind, po, _single(po, m), state_i[batch_state],
-                         state_f[batch_state], m, pos, zq, planes, frag_z, frag_rgba, tex,
-                         color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra,
-                         tc, dv, sf, sv, vals, fxy, alive, arg, words)
+            _shade(shaders[batch_state])(
+                batch_kind, po, _single(po, m), state_i[batch_state], state_f[batch_state], m,
+                pos, zq, planes, frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs,
+                has_alpha, dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words,
+                links)
             m = 0
         if last:
             break
@@ -840,9 +875,11 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
                 if n:
                     for i in range(n):
                         po[i] = o
-                    _shade_batch(kind, po, True, si, state_f[sidx], n, pos, zq, planes, frag_z,
-                                 frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha,
-                                 dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words)
+                    _shade(shaders[sidx])(
+                        np.int64(kind), po, True, si, state_f[sidx], n, pos, zq, planes,
+                        frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha,
+                        dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words,
+                        links)
             continue
         n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
         batch_kind = kind
@@ -858,10 +895,10 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch):
             m += take
             b0 += take
             if m == BATCH:
-                _shade_batch(kind, po, _single(po, m), si, state_f[sidx], m, pos, zq, planes,
-                             frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs,
-                             has_alpha, dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy,
-                             alive, arg, words)
+                _shade(shaders[sidx])(
+                    np.int64(kind), po, _single(po, m), si, state_f[sidx], m, pos, zq, planes,
+                    frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha, dbits,
+                    inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words, links)
                 m = 0
 
 
@@ -871,25 +908,17 @@ def _single(po, m):
     return po[0] == po[m - 1]
 
 
-@njit(cache=True, error_model="numpy")
-def _run_lane(lane, lane_start, lane_tiles, scene_t, state_t, fb_t, tex):
+@njit(cache=True, nogil=True, error_model="numpy")
+def execute_lane(tiles, scene_t, state_t, fb_t, tex, shaders, links):
+    """Run ``tiles`` in order on the calling thread (the scene gives each thread a lane).
+
+    ``shaders`` holds, per state row, the entry point of the shader that
+    row uses (:data:`SHADE`); ``links`` the entry points the shaders call
+    (``LINK_*``).  Releases the GIL, so lanes run on Python threads.
+    """
     scratch = _scratch(fb_t[5][CFG_TILE])
-    for j in range(lane_start[lane], lane_start[lane + 1]):
-        run_tile(lane_tiles[j], scene_t, state_t, fb_t, tex, scratch)
-
-
-@njit(cache=True, parallel=True)
-def execute_parallel(lane_start, lane_tiles, scene_t, state_t, fb_t, tex):
-    """Run the scene's tiles, lane ``l`` taking ``lane_tiles[lane_start[l]:lane_start[l+1]]``."""
-    for lane in prange(lane_start.shape[0] - 1):
-        _run_lane(lane, lane_start, lane_tiles, scene_t, state_t, fb_t, tex)
-
-
-@njit(cache=True)
-def execute_serial(lane_start, lane_tiles, scene_t, state_t, fb_t, tex):
-    """execute_parallel on the calling thread (small scenes: no thread wake-up)."""
-    for lane in range(lane_start.shape[0] - 1):
-        _run_lane(lane, lane_start, lane_tiles, scene_t, state_t, fb_t, tex)
+    for j in range(tiles.shape[0]):
+        run_tile(tiles[j], scene_t, state_t, fb_t, tex, scratch, shaders, links)
 
 
 # --------------------------------------------------------------------------
