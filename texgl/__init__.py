@@ -10,6 +10,8 @@ __version__ = "0.1.0"
 # kernels goes to the per-user cache directory, never into the package.
 from . import _cache                      # noqa: E402
 _cache.install_numba_locator()
+from . import _compile_notice             # noqa: E402
+_compile_notice.install()
 
 from . import config                      # noqa: E402
 from .errors import GLError, GLUError, NoContextError   # noqa: E402

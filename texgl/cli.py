@@ -587,6 +587,16 @@ def _cmd_cache(args) -> int:
     return 0
 
 
+def _cmd_warmup(args) -> int:
+    from .warmup import warmup
+    r = warmup(size=args.size, quiet=args.quiet)
+    for name, msg in r["failed"]:
+        print(f"texgl warmup: {name}: {msg}", file=sys.stderr)
+    print(f"compiled or loaded the kernels of {r['scenes'] - len(r['failed'])} of {r['scenes']} "
+          f"scenes in {r['seconds']:.1f} s")
+    return 1 if r["failed"] else 0
+
+
 def _version() -> str:
     import platform
 
@@ -802,6 +812,16 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--info", action="store_true", help="where the cache is and what it holds")
     g.add_argument("--clear", action="store_true", help="delete the cache (kernels recompile)")
     p.set_defaults(func=_cmd_cache)
+
+    p = _sub(sub, "warmup", "Compile texgl's kernels for this machine ahead of time.",
+             "Renders every registry scene on a small context, which compiles (or loads\n"
+             "from the cache) every kernel programs reach; later programs start at once.\n"
+             "The first run takes a few minutes; a run with a warm cache, seconds.",
+             "Examples\n--------\n  texgl warmup\n  texgl warmup --quiet")
+    p.add_argument("--size", type=int, default=32, metavar="N",
+                   help="render each scene at N x N (default 32)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_warmup)
     return ap
 
 

@@ -35,7 +35,7 @@ from numba import typed, types
 
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
-from .kernels.tile import SHADE, _shade_batch, execute_lane, links
+from .kernels.tile import N_LINKS, SHADE, _shade_batch, execute_lane, link_texturing
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -262,7 +262,7 @@ class Scene:
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, fb.config)
         tex = self._texture_list()
         shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
-        link = _links()
+        link = _links(bool(self.blobs))
         if serial:
             execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
         else:
@@ -276,7 +276,8 @@ class Scene:
 
 
 _POOL = None
-_LINKS = None
+_LINKS = np.zeros(N_LINKS, np.int64)
+_TEXTURING_LINKED = []
 
 
 def _pool() -> ThreadPoolExecutor:
@@ -288,10 +289,11 @@ def _pool() -> ThreadPoolExecutor:
     return _POOL
 
 
-def _links() -> np.ndarray:
-    global _LINKS
-    if _LINKS is None:
-        _LINKS = links()
+def _links(texturing: bool) -> np.ndarray:
+    """The entry points the shaders call; texture sampling's once a frame uses a texture."""
+    if texturing and not _TEXTURING_LINKED:
+        link_texturing(_LINKS)
+        _TEXTURING_LINKED.append(True)
     return _LINKS
 
 

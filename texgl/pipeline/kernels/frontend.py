@@ -57,7 +57,7 @@ _lines = LINES.call
 _points = POINTS.call
 _record = RECORD.call
 
-#: Entry points in ``links`` (:func:`links`).
+#: Entry points in ``links`` (:func:`link`).
 LINK_VERTEX = 0
 LINK_TRIANGLES = 1
 LINK_LINES = 2
@@ -71,7 +71,7 @@ LINK_CLIP_LINES = 6
 def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
             model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
             rflags, planes, vp, depth_range, links):
-    """Vertex and primitive stages of one batch (``links``: :func:`links`).
+    """Vertex and primitive stages of one batch (``links``: :func:`link`).
 
     The batch is consecutive segments of one ``kind`` (0 points, 1 lines,
     2 triangles): segment i is glBegin mode ``seg_modes[i]`` over vertices
@@ -90,17 +90,23 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
                                             planes, vp, depth_range, links[LINK_CLIP_TRIANGLES])
 
 
-def links() -> np.ndarray:
-    """The entry points :func:`process` and :func:`draw` call (compiled on first use)."""
-    out = np.empty(7, np.int64)
+N_LINKS = 7
+
+
+def link(out: np.ndarray, kind: int) -> None:
+    """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
+    (0 points, 1 lines, 2 triangles) calls, compiling them on first use: a
+    program that draws no lines never compiles the line stage."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
-    out[LINK_TRIANGLES] = TRIANGLES.address(triangle_stage)
-    out[LINK_LINES] = LINES.address(line_stage)
-    out[LINK_POINTS] = POINTS.address(point_stage)
     out[LINK_RECORD] = RECORD.address(record)
-    out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
-    out[LINK_CLIP_LINES] = CLIP_LINES.address(clip_lines)
-    return out
+    if kind == 0:
+        out[LINK_POINTS] = POINTS.address(point_stage)
+    elif kind == 1:
+        out[LINK_LINES] = LINES.address(line_stage)
+        out[LINK_CLIP_LINES] = CLIP_LINES.address(clip_lines)
+    else:
+        out[LINK_TRIANGLES] = TRIANGLES.address(triangle_stage)
+        out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
 
 
 @njit(cache=True, error_model="numpy")
@@ -236,7 +242,7 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
          lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
          tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_size, hs, width,
          kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links):
-    """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`links`).
+    """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`link`).
 
     Returns ``(primitives, plane words)`` written, or ``(-primitives needed,
     plane words needed)`` with nothing written when the arrays lack room.

@@ -89,12 +89,11 @@ LINK_LEVELS = 1
 N_LINKS = 2
 
 
-def links() -> np.ndarray:
-    """The ``links`` array: entry points of the stages shaders call (compiled on first use)."""
-    out = np.empty(N_LINKS, np.int64)
+def link_texturing(out: np.ndarray) -> None:
+    """Fill ``out`` (int64 (N_LINKS,)) with the entry points of texture sampling,
+    compiling them on first use (a frame without textures never needs them)."""
     out[LINK_SAMPLE] = SAMPLE_UNIT.address(sample_unit)
     out[LINK_LEVELS] = levels_address()
-    return out
 
 # framebuffer config (fb_t[5]): width, height, tile size, tiles across, tiles down, flags,
 # depth bits
