@@ -13,8 +13,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .link import INTERNAL
 
-@njit(cache=True)
+
+@njit(cache=True, **INTERNAL)
 def _tile_range(box, tile, height, ntx, nty):
     """Tiles [tx0, tx1) x [ty0, ty1) a y-up pixel box touches (tiles count rows from the top)."""
     tx0 = box[0] // tile

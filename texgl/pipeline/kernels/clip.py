@@ -34,43 +34,45 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .link import INTERNAL
 
-@njit(cache=True)
+
+@njit(cache=True, **INTERNAL)
 def _grow_rows_f64(a, rows):
     b = np.empty((rows, a.shape[1]), np.float64)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _grow_rows_f32(a, rows):
     b = np.empty((rows, a.shape[1]), np.float32)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _grow_rows_i64(a, rows):
     b = np.empty((rows, a.shape[1]), np.int64)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _grow_rows_bool(a, rows):
     b = np.empty((rows, a.shape[1]), np.bool_)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _grow_i64(a, size):
     b = np.empty(size, np.int64)
     b[: a.shape[0]] = a
     return b
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def clip_triangle_polygons(clip, attrs, dist, tris, cand, masks, planes, edges_in, n_view_planes):
     """Clip the candidate triangles polygon-wise and fan them back into triangles.
 

@@ -25,6 +25,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .link import INTERNAL
+
 from ..modes import CombineFunc as _F, CombineOperand as _O, CombineSource as _S
 
 # Plain ints for the kernels, taken from the shared mode enums.
@@ -71,7 +73,7 @@ def _clamp01(x):
     return min(max(x, _F0), _F1)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _rgb_argument(op, src, row, m, arg, j):
     """arg[j, 0:3] = RGB operand ``op`` of source row ``row`` (spec table 3.19)."""
     alpha = op == OP_SRC_ALPHA or op == OP_ONE_MINUS_SRC_ALPHA
@@ -86,7 +88,7 @@ def _rgb_argument(op, src, row, m, arg, j):
                 arg[j, c, i] = src[row, sc, i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _alpha_argument(op, src, row, m, arg, j):
     """arg[j, 3] = alpha operand ``op`` of source row ``row`` (the colour operands
     act as their alpha counterparts)."""
@@ -98,7 +100,7 @@ def _alpha_argument(op, src, row, m, arg, j):
             arg[j, 3, i] = src[row, 3, i]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _apply(f, c, m, arg, scale, out):
     """out[c] = clamp(function f of the arguments' channel c, times scale) (table 3.20)."""
     if f == REPLACE:

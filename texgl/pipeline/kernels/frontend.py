@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .link import KernelSignature
+from .link import INTERNAL, KernelSignature
 from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
                          clip_triangles, line_stage, point_stage, triangle_stage)
 from .setup import setup_lines, setup_points, setup_triangles
@@ -109,7 +109,7 @@ def link(out: np.ndarray, kind: int) -> None:
         out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def wide_line_quads(win, lines, width):
     """Mesa draw_pipe_wide_line.c: each line as two triangles (corners P, vertices pv).
 

@@ -32,6 +32,12 @@ from numba.extending import intrinsic
 warnings.filterwarnings("ignore", category=errors.NumbaExperimentalFeatureWarning)
 
 
+#: Options for kernels only ever called from other kernels: Numba then builds
+#: neither the CPython wrapper (argument unboxing, about a sixth of a small
+#: kernel's compile time) nor the C-callable wrapper.
+INTERNAL = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+
+
 class KernelSignature:
     """The argument types of a stage called through its address.
 

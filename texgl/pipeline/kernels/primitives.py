@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from .clip import clip_triangle_polygons
-from .link import KernelSignature
+from .link import INTERNAL, KernelSignature
 
 # glBegin modes (texgl.pipeline.modes.Primitive)
 P_POINTS = 0
@@ -56,7 +56,7 @@ N_VIEW_PLANES = 6
 # Assembly (pipeline/primitive.py)
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def triangle_count(mode, n):
     if mode == P_TRIANGLES:
         return n // 3
@@ -69,7 +69,7 @@ def triangle_count(mode, n):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _triangles_of(mode, n, o, tris, flags, t0):
     """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0."""
     m = triangle_count(mode, n)
@@ -139,7 +139,7 @@ def assemble_triangles(modes, starts):
     return tris, flags
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _line_count(mode, n):
     if mode == P_LINES:
         return n // 2
@@ -181,7 +181,7 @@ def assemble_lines(modes, starts):
 # Flat shading, clipping, viewport
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def provoke(clip, attrs, prims, ncols):
     """Flat shading (spec 2.14.7): every corner gets its own vertex carrying the
     provoking (last) vertex's colour columns ``ncols`` (so clipping cannot lose them)."""
@@ -408,7 +408,7 @@ def viewport(clip, vp, depth_range):
 # The stage
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _runs(r, kind, start, count):
     r[0] = kind
     r[1] = start
@@ -427,7 +427,7 @@ _clip_triangles = CLIP_TRIANGLES.call
 _clip_lines = CLIP_LINES.call
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
                    clipper):
     """Triangles of a batch to window-space runs (see the module docstring).
@@ -570,7 +570,7 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     return win, out_attrs, out_tris, out_lines, out_pts, runs
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper):
     """Lines of a batch to a window-space run (as triangle_stage; ``clipper``: :func:`clip_lines`)."""
     lines = assemble_lines(modes, starts)
@@ -584,7 +584,7 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def point_stage(starts, clip, attrs, planes, vp, depth_range):
     """Points of a batch: a point survives only if its vertex is inside (spec 2.12)."""
     n = starts[-1]

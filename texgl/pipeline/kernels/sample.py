@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 from numba import njit, types
-from .link import KernelSignature
+from .link import INTERNAL, KernelSignature
 
 from .layout import (STORAGE_CODES8, STORAGE_FLOAT, TB_DATA, TB_LEVELS, TB_LUT, TB_NLEVELS,
                      TB_STORAGE)
@@ -196,7 +196,7 @@ def _wn_mirrored_repeat(s, size):
     return _ifloor(u * fsize)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def wrap_nearest(s, size, mode):
     """Texel index for NEAREST (softpipe wrap_nearest_*); -1/size = border."""
     if mode == REPEAT:
@@ -278,7 +278,7 @@ def _wl_mirrored_repeat(s, size):
     return i0, i1, w
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def wrap_linear(s, size, mode):
     """(i0, i1, weight) for LINEAR (softpipe wrap_linear_*)."""
     if mode == REPEAT:
@@ -292,7 +292,7 @@ def wrap_linear(s, size, mode):
     return _wl_mirrored_repeat(s, size)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def wrap_nearest_axis(mode, coord, n, size, uniform, out):
     """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n; ``uniform``:
     every size[i] is size[0] (one level), which lets the loops vectorize."""
@@ -336,7 +336,7 @@ def wrap_nearest_axis(mode, coord, n, size, uniform, out):
             out[i] = _wn_mirrored_repeat(coord[i], size[i])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
     """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n;
     ``uniform`` as in :func:`wrap_nearest_axis`."""
@@ -385,7 +385,7 @@ def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
             i0[i], i1[i], weight[i] = _wl_mirrored_repeat(coord[i], size[i])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def cube_face(rx, ry, rz):
     """(face, s, t) for a direction (softpipe convert_cube; spec 3.8.6).
 
@@ -460,7 +460,7 @@ def _code8(word, c):
     return np.float32((word >> np.uint32(8 * c)) & np.uint32(0xFF)) / _F255
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def fetch_texel(blob, fblob, k, c, border):
     """Channel ``c`` of texel ``k`` (from the data start), or of the border when k < 0."""
     if k < 0:
@@ -549,7 +549,7 @@ TAP_Z1 = 17
 TAP_ROWS = 18
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _level_rows(blob, n, lvl, taps):
     """Each fragment's level (offset, width, height, depth) into taps[TAP_OFF:TAP_D+1];
     returns whether they are all one level."""
@@ -567,7 +567,7 @@ def _level_rows(blob, n, lvl, taps):
     return uniform
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _tap_rows(dims, n, x_row, y_row, z_row, taps, j):
     """taps[j] = the texel index of (taps[x_row], taps[y_row], taps[z_row]) in
     each fragment's level, or -1 (the border colour) outside it (y, z are 0
@@ -606,7 +606,7 @@ SAMPLE_LEVELS = KernelSignature("texture filtering", types.none(
 _levels = SAMPLE_LEVELS.call
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
                   n, s, t, r, lvl, taps, wgt, vals, out, o):
     """Filter fragments 0..n-1 each at its own level (NEAREST or LINEAR).
@@ -655,7 +655,7 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
     _filter(dims, n, wgt, vals, out, o)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _filter(dims, n, wgt, vals, out, o):
     """Linear filter of the gathered taps (softpipe lerp / lerp_2d / lerp_3d)."""
     for c in range(4):
@@ -678,7 +678,7 @@ def _filter(dims, n, wgt, vals, out, o):
                 out[c, o + i] = _lerp(wgt[2, i], v0, v1)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
          ws, wt, border):
     """softpipe img_filter_2d_ewa: Gaussian-weighted NEAREST texels of one level."""
@@ -740,7 +740,7 @@ def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
     return n0 / den, n1 / den, n2 / den, n3 / den
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
                fmax_aniso, s, t, dv, i, out):
     """softpipe mip_filter_linear_aniso for fragment ``i``: lambda from the minor
@@ -798,7 +798,7 @@ SI_TAPS = 6        # sample_levels' TAP_ROWS rows: tap indices and texel coordin
 SI_ROWS = SI_TAPS + TAP_ROWS
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
                  cls, s, t, r, out, sf, si, vals, levels):
     """Sample the fragments whose class ``cls[i] == want`` at level ``sel_lvl[i]``,

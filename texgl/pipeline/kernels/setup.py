@@ -24,6 +24,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .link import INTERNAL
+
 from .raster import line_setup, point_setup, tri_setup
 
 
@@ -36,7 +38,7 @@ def _finite_rows(win, a, b, c):
     return True
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _planes(win, attrs, v0, v1, v2, c00, c01, c02, c10, c11, c12, flat, planes, o):
     """Write the k + 2 planes of a primitive with vertices v0, v1, v2 at ``planes[o:]``."""
     k = attrs.shape[1]
@@ -65,7 +67,7 @@ def _planes(win, attrs, v0, v1, v2, c00, c01, c02, c10, c11, c12, flat, planes, 
         planes[o + 3 * j + 2] = d1 * c02 + d2 * c12
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _clip_box(x0, y0, x1, y1, width, height, box, n):
     """Pixel bounding box, widened by one pixel (coverage rounds) and clipped."""
     bx0 = max(np.floor(x0) - 1.0, 0.0)

@@ -58,7 +58,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
-from .link import KernelSignature
+from .link import INTERNAL, KernelSignature
 from .sample import SAMPLE_UNIT, SF_ROWS, SI_ROWS, levels_address, sample_unit
 
 BATCH = 256
@@ -124,7 +124,7 @@ _INV255 = np.float32(1.0 / 255.0)
 # Per-lane scratch
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _scratch(tile):
     """Buffers one lane reuses for every tile and batch."""
     cover = np.empty((3, tile * tile), np.int32)          # a primitive's pixels in a tile
@@ -150,7 +150,7 @@ def _scratch(tile):
 # Clears (spec 4.2.3) and the float colour shadow
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _load_shadow(color, colorf, x0, y0, x1, y1):
     """ubyte_to_float of a tile's 8-bit colours into the float shadow."""
     for y in range(y0, y1):
@@ -214,7 +214,7 @@ def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, x0, y0, x1, y1):
                 stencil[y, x] = (stencil[y, x] & keep8) | sv
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _clear_covers_tile(ci, x0, y0, x1, y1):
     """A colour clear of all four channels over the whole tile sets its shadow outright."""
     return (ci[C_COLOR] == 15 and ci[C_X0] <= x0 and ci[C_Y0] <= y0
@@ -228,7 +228,7 @@ def _clear_covers_tile(ci, x0, y0, x1, y1):
 # once per batch.  They take whole arrays and index them: helpers that take
 # arrays, called per fragment, would count references per fragment.
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _depth_stencil(si, m, pos, zq, alive, depth, stencil):
     """Stencil then depth test (with their buffer updates) of the fragments still
     alive, in order; a fragment that fails is no longer alive."""
@@ -269,7 +269,7 @@ def _depth_stencil(si, m, pos, zq, alive, depth, stencil):
             stencil[py, px] = np.uint8(_stencil_op(szpass, s, sref, swmask))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _alpha_test(si, sfl, m, col, alive):
     """Alpha test (spec 4.1.4) on the clamped fragment alpha."""
     func = si[S_ALPHA_FUNC]
@@ -283,7 +283,7 @@ def _alpha_test(si, sfl, m, col, alive):
 # Blending, colour mask, write (spec 4.1.7-4.2.2)
 # --------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha):
     """Blend the alive fragments' colours (clamped) into the colour buffer and its
     float shadow, under the colour mask."""
@@ -424,7 +424,7 @@ def _corner(planes, o, flat, c, x, y, iw):
     return _ev(planes, o, 2 + c, x, y) * iw
 
 
-@njit(cache=True)
+@njit(cache=True, **INTERNAL)
 def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
     """Derivatives of (s/q, t/q, r/q) for columns c0..c0+3 from the quad whose
     bottom-left pixel centre is (bx, by): d/dx = bottom-right - bottom-left,
@@ -447,7 +447,7 @@ def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
         dv[u, 3 + j, i] = vtl / qtl - sbl
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _centres(m, pos, fxy):
     """Pixel centres (x + 1/2, y + 1/2) as float64, where the planes are evaluated."""
     for i in range(m):
@@ -455,7 +455,7 @@ def _centres(m, pos, fxy):
         fxy[1, i] = pos[1, i] + 0.5
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _inv_w_row(planes, po, single, m, fxy, iw):
     """1 / plane 0 (1/w) at the pixel centres, into ``iw``.  Fragment i's planes
     start at ``po[i]``; ``single``: all at ``po[0]`` (one primitive)."""
@@ -472,7 +472,7 @@ def _inv_w_row(planes, po, single, m, fxy, iw):
         iw[i] = 1.0 / (planes[o] + planes[o + 1] * fxy[0, i] + planes[o + 2] * fxy[1, i])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _depth_row(planes, po, single, m, fxy, dbits, zq):
     """Depth (plane 1 at the pixel centre, spec 3.5.1) quantised to the buffer's bits."""
     if single:
@@ -489,7 +489,7 @@ def _depth_row(planes, po, single, m, fxy, dbits, zq):
                               + planes[o + 5] * fxy[1, i], dbits)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _varying_row(planes, po, single, flat, c, m, fxy, iw, out):
     """Varying column c at the pixel centres (spec 3.5.1: plane 2 + c over plane 0,
     times 1/w), or its flat value, into ``out``."""
@@ -512,7 +512,7 @@ def _varying_row(planes, po, single, flat, c, m, fxy, iw, out):
                             * iw[i])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _derivative_rows(planes, po, flat, c0, m, pos, hs, dvu):
     """Per 2x2 quad (softpipe's, aligned in its y-down frame), the derivatives of
     (s/q, t/q, r/q) of columns c0..c0+3: d/dx = bottom-right - bottom-left,
@@ -564,7 +564,7 @@ def _derivative_rows(planes, po, flat, c0, m, pos, hs, dvu):
             dvu[3 + j, i] = vtl / qtl - sbl
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _compact(m, alive, pos, po, zq, fxy):
     """Drop the fragments that are no longer alive, keeping their order; returns the count."""
     n = 0
@@ -714,7 +714,7 @@ def _source_row(si, u, nunits, code):
     return ROW_ZERO       # a unit without texels reads (0, 0, 0, 0), as Mesa
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _combine_unit(si, sfl, u, nunits, m, src, arg):
     """Resolve unit u's six argument sources to rows of ``src``, then combine (3.8.13)."""
     ub = S_UNIT0 + u * U_STRIDE
@@ -772,7 +772,7 @@ def _fog(mode, sfl, m, fogc, col):
 # One tile, and the lanes that share the tiles out
 # --------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _cover(kind, g, hs, bx0, by0, bx1, by1, cover):
     """The primitive's pixels inside the bounds, in ``cover``; returns their count."""
     if kind == TRIANGLE:
@@ -782,7 +782,7 @@ def _cover(kind, g, hs, bx0, by0, bx1, by1, cover):
     return point_cover(g, hs, bx0, by0, bx1, by1, cover, 0)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
     """Explicit fragments f.. inside the bounds into ``pos`` (at most BATCH);
     returns (count, where the next call starts)."""
@@ -799,7 +799,7 @@ def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
     return m, f
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
     """Run tile ``t``'s bin in order: clears and primitives.
 
