@@ -16,12 +16,13 @@ notice if it is still compiling when the timer fires.
 
 from __future__ import annotations
 
+import os
 import sys
 import threading
 import time
 
-#: Seconds of compiling before the notice appears.
-NOTICE_AFTER = 1.0
+#: Seconds of compiling before the notice appears (``TEXGL_COMPILE_NOTICE_AFTER``).
+NOTICE_AFTER = float(os.environ.get("TEXGL_COMPILE_NOTICE_AFTER", "1.0"))
 #: Seconds without a compile after which the bar closes.
 IDLE_CLOSE = 2.0
 
@@ -55,6 +56,7 @@ class _Notice:
             if self.depth == 1 and self.bar is None and self.timer is None:
                 if self.shown is None:
                     self.shown = _marker_exists()
+                _import_reporting()
                 self.started = time.perf_counter()
                 self.timer = threading.Timer(NOTICE_AFTER, self._fire)
                 self.timer.daemon = True
@@ -109,6 +111,13 @@ class _Notice:
 _NOTICE = _Notice()
 
 
+def _import_reporting() -> None:
+    """Import what the timer thread prints with, on the compiling thread (not at
+    ``import texgl``: a program that compiles nothing never loads tqdm)."""
+    from . import _cache, _progress  # noqa: F401
+    import tqdm  # noqa: F401
+
+
 def _is_texgl(dispatcher) -> bool:
     mod = getattr(getattr(dispatcher, "py_func", None), "__module__", "") or ""
     return mod.startswith("texgl.")
@@ -144,9 +153,6 @@ def mark_shown() -> None:
 def install() -> None:
     """Listen to Numba's compile events (idempotent)."""
     from numba.core import event
-
-    from . import _cache, _progress  # noqa: F401  (imported here, not in the timer thread)
-    import tqdm  # noqa: F401
 
     if getattr(install, "_done", False):
         return

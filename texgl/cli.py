@@ -589,6 +589,8 @@ def _cmd_cache(args) -> int:
 
 def _cmd_warmup(args) -> int:
     from .warmup import warmup
+    if not 1 <= args.size <= 1024:
+        raise CLIError(f"--size must be 1..1024, got {args.size}")
     r = warmup(size=args.size, quiet=args.quiet)
     for name, msg in r["failed"]:
         print(f"texgl warmup: {name}: {msg}", file=sys.stderr)

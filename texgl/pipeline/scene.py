@@ -20,9 +20,11 @@ objects are copy-on-write (each version has its own packed blob, see
 texgl/state/texture.py) and the scene keeps the version each draw used.
 
 Executing bins the primitives to tiles in submission order
-(kernels/binning.py) and runs the fused tile kernel (kernels/tile.py);
-threads take whole tiles, so the result is the same for any number of
-threads.
+(kernels/binning.py) and runs the fused tile kernel (kernels/tile.py) on
+lanes of tiles, one per thread (Python threads; the kernel releases the
+GIL); a tile belongs to one lane, so the result is the same for any number
+of threads.  Each state row names the shader it uses by entry point
+(kernels/link.py).
 """
 
 from __future__ import annotations

@@ -1,0 +1,66 @@
+"""The compile notice (once per kernel tree on a machine) and ``texgl warmup`` (issue 8, cold start)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+from texgl.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+
+# Compiles one small kernel of texgl's (a fresh cache directory compiles it).
+_COMPILE_ONE = textwrap.dedent(f"""
+    import sys
+    sys.path.insert(0, {str(ROOT)!r})
+    import numpy as np
+    import texgl
+    from texgl.pipeline.kernels import matrix
+    matrix.{{name}}(np.eye(4), np.eye(4)) if "{{name}}" == "multiply" else matrix.{{name}}(np.eye(4), 1.0, 2.0, 3.0)
+""")
+
+
+def _run(cache: Path, name: str) -> subprocess.CompletedProcess:
+    env = dict(os.environ, TEXGL_CACHE_DIR=str(cache), TEXGL_COMPILE_NOTICE_AFTER="0.01",
+               TEXGL_PROGRESS="0")
+    return subprocess.run([sys.executable, "-c", _COMPILE_ONE.format(name=name)],
+                          capture_output=True, text=True, timeout=300, env=env)
+
+
+def test_compiling_says_so_once_per_kernel_tree(tmp_path):
+    first = _run(tmp_path, "multiply")
+    assert first.returncode == 0, first.stderr
+    assert "texgl: compiling its rendering kernels for this machine" in first.stderr
+    assert "texgl warmup" in first.stderr
+    assert list(tmp_path.rglob(".compile-notice-shown")), "no marker written"
+    # Another kernel compiles in the same cache: the notice is not repeated.
+    second = _run(tmp_path, "translate")
+    assert second.returncode == 0, second.stderr
+    assert "compiling its rendering kernels" not in second.stderr
+
+
+def test_nothing_to_compile_says_nothing(tmp_path):
+    _run(tmp_path, "multiply")
+    (next(tmp_path.rglob(".compile-notice-shown"))).unlink()
+    again = _run(tmp_path, "multiply")          # loaded from the cache
+    assert again.returncode == 0, again.stderr
+    assert "compiling" not in again.stderr
+
+
+def test_warmup_renders_every_scene(capsys):
+    from texgl.scenes import REGISTRY
+    status = main(["warmup", "--quiet", "--size", "16"])
+    out, err = capsys.readouterr()
+    assert status == 0, err
+    n = len(REGISTRY)
+    assert f"compiled or loaded the kernels of {n} of {n} scenes in " in out
+    assert "error" not in err.lower()
+
+
+def test_warmup_rejects_a_bad_size(capsys):
+    status = main(["warmup", "--size", "0"])
+    _, err = capsys.readouterr()
+    assert status == 2 and err.startswith("texgl warmup: error: ") and "--size" in err
