@@ -109,13 +109,13 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
             float(params.point_size), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
-                       scene.info, scene.box, scene.planes, _links(kind))
+                       scene.info, scene.box, scene.planes, _links(kind, params))
     if n < 0:
         # The frame's arrays are full: grow them (or run the frame) and draw again.
         scene.reserve(-n, words)
         row = scene.state_row(backend_state(params, fb))
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
-                           scene.geom, scene.info, scene.box, scene.planes, _links(kind))
+                           scene.geom, scene.info, scene.box, scene.planes, _links(kind, params))
     scene.commit(n, words)
 
 
@@ -359,7 +359,7 @@ def raster_position(position: np.ndarray, record: np.ndarray, params: DrawParams
     rec = np.ascontiguousarray(np.asarray(record, np.float32).reshape(1, -1))
     with np.errstate(all="ignore"):
         win, attrs, _, _, points, _ = FE.process(0, _ONE_POINT, _ONE_POINT_STARTS, pos, rec,
-                                                 *front_end_constants(params), _links(0))
+                                                 *front_end_constants(params), _links(0, params))
     if points.shape[0] == 0:
         return False, None, attrs[0]
     return True, win[0], attrs[0]
@@ -369,11 +369,13 @@ _LINKS = np.zeros(FE.N_LINKS, np.int64)
 _LINKED_KINDS = set()
 
 
-def _links(kind: int) -> np.ndarray:
-    """The front end's entry points for draws of ``kind`` (kernels/frontend.link)."""
-    if kind not in _LINKED_KINDS:
-        FE.link(_LINKS, kind)
-        _LINKED_KINDS.add(kind)
+def _links(kind: int, params: DrawParams) -> np.ndarray:
+    """The front end's entry points for draws of ``kind`` under ``params``
+    (kernels/frontend.link: compiled the first time they are needed)."""
+    key = (kind, params.lighting is not None)
+    if key not in _LINKED_KINDS:
+        FE.link(_LINKS, *key)
+        _LINKED_KINDS.add(key)
     return _LINKS
 
 

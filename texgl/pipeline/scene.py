@@ -37,7 +37,8 @@ from numba import typed, types
 
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
-from .kernels.tile import N_LINKS, SHADE, _shade_batch, execute_lane, link_texturing
+from .kernels.tile import (N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
+                          link_blending, link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -264,7 +265,10 @@ class Scene:
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, fb.config)
         tex = self._texture_list()
         shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
-        link = _links(bool(self.blobs))
+        rows = self.state_i[:self.n_states]
+        link = _links(bool(self.blobs), bool((rows[:, L.S_BLEND_ON] != 0).any()),
+                      bool((rows[:, L.S_UNIT0 + L.U_ANISO:L.S_UNIT0 + L.MAX_UNITS * L.U_STRIDE:
+                                 L.U_STRIDE] != 0).any()))
         if serial:
             execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
         else:
@@ -279,7 +283,7 @@ class Scene:
 
 _POOL = None
 _LINKS = np.zeros(N_LINKS, np.int64)
-_TEXTURING_LINKED = []
+_LINKED = set()
 
 
 def _pool() -> ThreadPoolExecutor:
@@ -291,11 +295,19 @@ def _pool() -> ThreadPoolExecutor:
     return _POOL
 
 
-def _links(texturing: bool) -> np.ndarray:
-    """The entry points the shaders call; texture sampling's once a frame uses a texture."""
-    if texturing and not _TEXTURING_LINKED:
+def _links(texturing: bool, blending: bool, anisotropy: bool) -> np.ndarray:
+    """The entry points the shaders call, each compiled (once) when a frame first
+    needs it: texture sampling when it textures, blending when it blends,
+    anisotropic filtering when a unit filters anisotropically."""
+    if texturing and "texturing" not in _LINKED:
         link_texturing(_LINKS)
-        _TEXTURING_LINKED.append(True)
+        _LINKED.add("texturing")
+    if blending and "blending" not in _LINKED:
+        link_blending(_LINKS)
+        _LINKED.add("blending")
+    if anisotropy and "anisotropy" not in _LINKED:
+        link_anisotropy(_LINKS)
+        _LINKED.add("anisotropy")
     return _LINKS
 
 

@@ -438,7 +438,7 @@ def sample_texture(images: MipmapImages, params: SamplerParams, coords, derivs,
         if derivs.shape != (n, 6):
             raise ValueError(f"derivs must be ({n}, 6), got {derivs.shape}")
     K.sample_stream(images.blob, ip, sampler_floats(params, unit_lod_bias), coords, derivs,
-                    out, K.levels_address())
+                    out, K.levels_address(), K.aniso_address() if ip[K.IP_ANISO] else 0)
     return out
 
 

@@ -146,18 +146,18 @@ def combine_unit(m, rf, af, rop0, rop1, rop2, aop0, aop1, aop2, r0, r1, r2, s0, 
     if rf == DOT3_RGBA_EXT:
         alpha_scale = _F1
     n_rgb = 2 if dot3 else (1 if rf == REPLACE else (3 if rf == INTERPOLATE else 2))
-    _rgb_argument(rop0, src, r0, m, arg, 0)
+    _rgb_argument(rop0, src, r0, m, arg, np.int64(0))
     if n_rgb >= 2:
-        _rgb_argument(rop1, src, r1, m, arg, 1)
+        _rgb_argument(rop1, src, r1, m, arg, np.int64(1))
     if n_rgb == 3:
-        _rgb_argument(rop2, src, r2, m, arg, 2)
+        _rgb_argument(rop2, src, r2, m, arg, np.int64(2))
     if not dot3_alpha:
         n_alpha = 1 if af == REPLACE else (3 if af == INTERPOLATE else 2)
-        _alpha_argument(aop0, src, s0, m, arg, 0)
+        _alpha_argument(aop0, src, s0, m, arg, np.int64(0))
         if n_alpha >= 2:
-            _alpha_argument(aop1, src, s1, m, arg, 1)
+            _alpha_argument(aop1, src, s1, m, arg, np.int64(1))
         if n_alpha == 3:
-            _alpha_argument(aop2, src, s2, m, arg, 2)
+            _alpha_argument(aop2, src, s2, m, arg, np.int64(2))
     out = src[ROW_PREVIOUS]
     if dot3:
         # dot(2 a0 - 1, 2 a1 - 1) = 4 sum (a0 - 1/2)(a1 - 1/2), replicated to RGB.
@@ -176,4 +176,4 @@ def combine_unit(m, rf, af, rop0, rop1, rop2, aop0, aop1, aop2, r0, r1, r2, s0, 
         for c in range(3):
             _apply(rf, c, m, arg, rgb_scale, out)
     if not dot3_alpha:
-        _apply(af, 3, m, arg, alpha_scale, out)
+        _apply(af, np.int64(3), m, arg, alpha_scale, out)

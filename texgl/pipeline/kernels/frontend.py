@@ -21,7 +21,7 @@ from .link import INTERNAL, KernelSignature
 from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
                          clip_triangles, line_stage, point_stage, triangle_stage)
 from .setup import setup_lines, setup_points, setup_triangles
-from .vertex import vertex_stage
+from .vertex import LIGHT_PASS, light_pass, vertex_stage
 
 # The stages are called through their addresses (kernels/link.py), so each
 # compiles once instead of again inside every caller.
@@ -33,7 +33,7 @@ _RUNS = (f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['int64']}, {_C2['int6
 _VERTEX_ARGS = (f"{_C2['float64']}, {_C2['float32']}, {_C2['float64']}, {_C2['float64']}, "
                 f"{_C2['float32']}, float32, {_C2['float64']}, float64, {_C2['float32']}, "
                 f"{_C2['int64']}, {_C2['float32']}, {_C1['float32']}, {_C1['int64']}, "
-                f"{_C1['int64']}, {_C2['int64']}, {_C3}, {_C3}, {_C3}")
+                f"{_C1['int64']}, {_C2['int64']}, {_C3}, {_C3}, {_C3}, int64")
 VERTEX = KernelSignature.parse("vertex stage", (
     f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['float32']}))({_VERTEX_ARGS})"))
 TRIANGLES = KernelSignature.parse("triangle stage", (
@@ -65,6 +65,7 @@ LINK_POINTS = 3
 LINK_RECORD = 4
 LINK_CLIP_TRIANGLES = 5
 LINK_CLIP_LINES = 6
+LINK_LIGHT = 7
 
 
 @njit(cache=True, error_model="numpy")
@@ -80,7 +81,8 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
     """
     clip, attrs, back = _vertex(links[LINK_VERTEX])(
         pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
-        model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats)
+        model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
+        links[LINK_LIGHT])
     if kind == 0:
         return _points(links[LINK_POINTS])(seg_starts, clip, attrs, planes, vp, depth_range)
     if kind == 1:
@@ -90,14 +92,17 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
                                             planes, vp, depth_range, links[LINK_CLIP_TRIANGLES])
 
 
-N_LINKS = 7
+N_LINKS = 8
 
 
-def link(out: np.ndarray, kind: int) -> None:
+def link(out: np.ndarray, kind: int, lighting: bool) -> None:
     """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
-    (0 points, 1 lines, 2 triangles) calls, compiling them on first use: a
-    program that draws no lines never compiles the line stage."""
+    (0 points, 1 lines, 2 triangles) calls, with lighting or not, compiling
+    them on first use: a program that draws no lines never compiles the line
+    stage, one that never lights never compiles lighting."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
+    if lighting:
+        out[LINK_LIGHT] = LIGHT_PASS.address(light_pass)
     out[LINK_RECORD] = RECORD.address(record)
     if kind == 0:
         out[LINK_POINTS] = POINTS.address(point_stage)

@@ -562,11 +562,11 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
                     out_pts[p] = c
                     p += 1
         if mode_g == _MODE_FILL:
-            _runs(runs[g], RUN_FILL, start, f - start)
+            _runs(runs[g], np.int64(RUN_FILL), start, f - start)
         elif mode_g == _MODE_LINE:
-            _runs(runs[g], RUN_LINES, start, ln - start)
+            _runs(runs[g], np.int64(RUN_LINES), start, ln - start)
         else:
-            _runs(runs[g], RUN_POINTS, start, p - start)
+            _runs(runs[g], np.int64(RUN_POINTS), start, p - start)
     return win, out_attrs, out_tris, out_lines, out_pts, runs
 
 
@@ -580,7 +580,7 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     clip2, attrs2, lines2, _ = _clip_lines(clipper)(clip, attrs, lines, planes)
     win = viewport(clip2, vp, depth_range)
     runs = np.zeros((1, 3), np.int64)
-    _runs(runs[0], RUN_LINES, 0, lines2.shape[0])
+    _runs(runs[0], np.int64(RUN_LINES), np.int64(0), lines2.shape[0])
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
 
 
@@ -601,5 +601,5 @@ def point_stage(starts, clip, attrs, planes, vp, depth_range):
             k += 1
     win = viewport(clip, vp, depth_range)
     runs = np.zeros((1, 3), np.int64)
-    _runs(runs[0], RUN_POINTS, 0, k)
+    _runs(runs[0], np.int64(RUN_POINTS), np.int64(0), k)
     return (win, attrs, np.empty((0, 3), np.int64), np.empty((0, 2), np.int64), pts, runs)

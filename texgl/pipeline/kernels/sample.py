@@ -121,6 +121,13 @@ def _log2(x):
 
 
 @njit(cache=True, inline="always")
+def _i64(c):
+    """``c`` as a run-time int64.  Numba compiles a jitted callee once per
+    *literal* argument value; passing constants through this compiles it once."""
+    return np.int64(c)
+
+
+@njit(cache=True, inline="always")
 def _ifloor(x):
     # floor(x) as an integer (exact for |x| < 2**63; the loops vectorize it).
     return np.int64(np.floor(x))
@@ -594,7 +601,7 @@ SAMPLE_UNIT = KernelSignature("texture sampling", types.none(
     types.float32, types.float32, types.float32, types.float32, types.int64,
     _a(types.float32, 1), _a(types.float32, 1), _a(types.float32, 1), _a(types.float32, 1),
     _a(types.float32, 2), _a(types.float32, 2), _a(types.float32, 2), _a(types.int64, 2),
-    _a(types.float32, 3), types.int64))
+    _a(types.float32, 3), types.int64, types.int64))
 
 
 #: :func:`sample_levels`'s argument types; called through its address.
@@ -627,7 +634,7 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
             wrap_nearest_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0])
         if dims == 3:
             wrap_nearest_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0])
-        _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
+        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(0))
         _gather(blob, fblob, 1, n, taps, vals, border)
         for c in range(4):
             for i in range(n):
@@ -638,18 +645,18 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
         wrap_linear_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0], taps[TAP_Y1], wgt[1])
     if dims == 3:
         wrap_linear_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0], taps[TAP_Z1], wgt[2])
-    _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z0, taps, 0)
-    _tap_rows(dims, n, TAP_X1, TAP_Y0, TAP_Z0, taps, 1)
+    _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(0))
+    _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(1))
     ntaps = 2
     if dims >= 2:
-        _tap_rows(dims, n, TAP_X0, TAP_Y1, TAP_Z0, taps, 2)
-        _tap_rows(dims, n, TAP_X1, TAP_Y1, TAP_Z0, taps, 3)
+        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y1), _i64(TAP_Z0), taps, _i64(2))
+        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y1), _i64(TAP_Z0), taps, _i64(3))
         ntaps = 4
     if dims == 3:
-        _tap_rows(dims, n, TAP_X0, TAP_Y0, TAP_Z1, taps, 4)
-        _tap_rows(dims, n, TAP_X1, TAP_Y0, TAP_Z1, taps, 5)
-        _tap_rows(dims, n, TAP_X0, TAP_Y1, TAP_Z1, taps, 6)
-        _tap_rows(dims, n, TAP_X1, TAP_Y1, TAP_Z1, taps, 7)
+        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z1), taps, _i64(4))
+        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y0), _i64(TAP_Z1), taps, _i64(5))
+        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y1), _i64(TAP_Z1), taps, _i64(6))
+        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y1), _i64(TAP_Z1), taps, _i64(7))
         ntaps = 8
     _gather(blob, fblob, ntaps, n, taps, vals, border)
     _filter(dims, n, wgt, vals, out, o)
@@ -726,17 +733,17 @@ def _ewa(blob, fblob, nlevels, face, level, s, t, dudx, dvdx, dudy, dvdy,
                 ss = (np.float32(u) + _FHALF) / fw
                 tt = (np.float32(v) + _FHALF) / fh
                 k = _index(off, w, h, d, wrap_nearest(ss, w, ws), wrap_nearest(tt, h, wt), 0)
-                n0 += weight * fetch_texel(blob, fblob, k, 0, border)
-                n1 += weight * fetch_texel(blob, fblob, k, 1, border)
-                n2 += weight * fetch_texel(blob, fblob, k, 2, border)
-                n3 += weight * fetch_texel(blob, fblob, k, 3, border)
+                n0 += weight * fetch_texel(blob, fblob, k, _i64(0), border)
+                n1 += weight * fetch_texel(blob, fblob, k, _i64(1), border)
+                n2 += weight * fetch_texel(blob, fblob, k, _i64(2), border)
+                n3 += weight * fetch_texel(blob, fblob, k, _i64(3), border)
                 den += weight
             q += dq
             dq += ddq
     if den <= _F0:
         k = _index(off, w, h, d, wrap_nearest(s, w, ws), wrap_nearest(t, h, wt), 0)
-        return (fetch_texel(blob, fblob, k, 0, border), fetch_texel(blob, fblob, k, 1, border),
-                fetch_texel(blob, fblob, k, 2, border), fetch_texel(blob, fblob, k, 3, border))
+        return (fetch_texel(blob, fblob, k, _i64(0), border), fetch_texel(blob, fblob, k, _i64(1), border),
+                fetch_texel(blob, fblob, k, _i64(2), border), fetch_texel(blob, fblob, k, _i64(3), border))
     return n0 / den, n1 / den, n2 / den, n3 / den
 
 
@@ -799,6 +806,24 @@ SI_ROWS = SI_TAPS + TAP_ROWS
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
+def aniso_pass(blob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias, fmax_aniso, m, s, t,
+               dv, out):
+    """:func:`_aniso_one` for fragments 0..m-1 (called through its address: a
+    program without anisotropy never compiles softpipe's EWA filter)."""
+    fblob = blob.view(np.float32)
+    for i in range(m):
+        _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
+                   fmax_aniso, s[i], t[i], dv, i, out)
+
+
+ANISO_PASS = KernelSignature("anisotropic filtering", types.none(
+    _a(types.uint32, 1), types.int64, types.int64, types.int64, _a(types.float32, 1),
+    types.float32, types.float32, types.float32, types.float32, types.int64,
+    _a(types.float32, 1), _a(types.float32, 1), _a(types.float32, 2), _a(types.float32, 2)))
+_aniso = ANISO_PASS.call
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
                  cls, s, t, r, out, sf, si, vals, levels):
     """Sample the fragments whose class ``cls[i] == want`` at level ``sel_lvl[i]``,
@@ -827,7 +852,7 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
 @njit(cache=True, error_model="numpy")
 def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                 fmin_lod, fmax_lod, fbias, fswitch, fmax_aniso,
-                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals, levels):
+                m, s_in, t_in, r_in, q_in, dv, out, sf, si, vals, levels, anisotropic):
     """Filter a texture at fragments 0..m-1 (spec 3.8.6-3.8.9, softpipe's rules).
 
     ``s_in``..``q_in`` are the interpolated (s, t, r, q) (float32 (B,)), ``dv``
@@ -835,7 +860,8 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
     d(t/q)/dy, d(r/q)/dy (only read when a level of detail is needed).
     Writes RGBA into ``out`` float32 (4, B).  ``sf``, ``si`` and ``vals``
     (float32 (4, 8, B)) are scratch; ``levels`` is the entry point of
-    :func:`sample_levels` (:data:`SAMPLE_LEVELS`).
+    :func:`sample_levels` (:data:`SAMPLE_LEVELS`), ``anisotropic`` that of
+    :func:`aniso_pass` (:data:`ANISO_PASS`; only needed with anisotropy).
 
     Steps: divide by q (as Mesa's lowered TXP: multiply by 1/q); pick the cube
     face; choose per fragment the level(s) and the image filter from lambda
@@ -869,9 +895,8 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                       lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
         return
     if aniso and target == TEX_2D:
-        for i in range(m):
-            _aniso_one(blob, fblob, nlevels, ws, wt, border, fmin_lod, fmax_lod,
-                       fbias, fmax_aniso, s[i], t[i], dv, i, out)
+        _aniso(anisotropic)(blob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
+                            fmax_aniso, m, s, t, dv, out)
         return
     # Level of detail per fragment; equal derivatives (a 2x2 quad) reuse lambda.
     _, w0, h0, d0 = level_info(blob, 0)
@@ -952,13 +977,19 @@ def levels_address() -> int:
     return SAMPLE_LEVELS.address(sample_levels)
 
 
+def aniso_address() -> int:
+    """The entry point of :func:`aniso_pass` (compiled on first use)."""
+    return ANISO_PASS.address(aniso_pass)
+
+
 @njit(cache=True, error_model="numpy")
-def sample_stream(blob, ip, fp, coords, derivs, out, levels):
+def sample_stream(blob, ip, fp, coords, derivs, out, levels, anisotropic):
     """Sample a fragment stream in batches (texture_sample.sample_texture's kernel).
 
     ``ip`` int64 (IP_COUNT,) and ``fp`` float32 (FP_COUNT,) describe the
     sampler, ``coords`` float32 (n, 4), ``derivs`` float32 (n, 6), ``out``
-    float32 (n, 4); ``levels`` is :func:`levels_address`.
+    float32 (n, 4); ``levels`` is :func:`levels_address`, ``anisotropic``
+    :func:`aniso_address` (or 0 without anisotropy).
     """
     n = coords.shape[0]
     q = np.empty((4, BATCH), np.float32)
@@ -979,7 +1010,7 @@ def sample_stream(blob, ip, fp, coords, derivs, out, levels):
         sample_unit(blob, ip[IP_TARGET], ip[IP_MIN_FILTER], ip[IP_MAG_FILTER], ip[IP_WRAP_S],
                     ip[IP_WRAP_T], ip[IP_WRAP_R], ip[IP_ANISO] != 0, ip[IP_SINGLE] != 0, border,
                     fp[FP_MIN_LOD], fp[FP_MAX_LOD], fp[FP_BIAS], fp[FP_SWITCH], fp[FP_MAX_ANISO],
-                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals, levels)
+                    m, q[0], q[1], q[2], q[3], dv, res, sf, si, vals, levels, anisotropic)
         for i in range(m):
             for c in range(4):
                 out[b0 + i, c] = res[c, i]

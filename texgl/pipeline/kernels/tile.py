@@ -59,7 +59,8 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
-from .sample import SAMPLE_UNIT, SF_ROWS, SI_ROWS, levels_address, sample_unit
+from .sample import (SAMPLE_UNIT, SF_ROWS, SI_ROWS, aniso_address, levels_address,
+                     sample_unit)
 
 BATCH = 256
 
@@ -86,7 +87,26 @@ _sample = SAMPLE_UNIT.call
 #: The entry points shaders call, in ``links``.
 LINK_SAMPLE = 0
 LINK_LEVELS = 1
-N_LINKS = 2
+LINK_BLEND = 2
+LINK_ANISO = 3
+N_LINKS = 4
+
+#: Blending, called through its address (linked when a frame blends).
+BLEND = KernelSignature("blending", types.none(
+    _a(types.int64, 1), _a(types.float32, 1), types.int64, _a(types.int32, 2),
+    _a(types.float32, 2), _a(types.uint8, 1), _a(types.uint32, 2), _a(types.float32, 3),
+    types.boolean))
+_blend = BLEND.call
+
+
+def link_blending(out: np.ndarray) -> None:
+    """Fill ``out[LINK_BLEND]``, compiling blending on first use."""
+    out[LINK_BLEND] = BLEND.address(blend_batch)
+
+
+def link_anisotropy(out: np.ndarray) -> None:
+    """Fill ``out[LINK_ANISO]``, compiling anisotropic filtering on first use."""
+    out[LINK_ANISO] = aniso_address()
 
 
 def link_texturing(out: np.ndarray) -> None:
@@ -284,13 +304,17 @@ def _alpha_test(si, sfl, m, col, alive):
 # --------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha):
-    """Blend the alive fragments' colours (clamped) into the colour buffer and its
-    float shadow, under the colour mask."""
+def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, links):
+    """Write the alive fragments' colours (clamped) into the colour buffer and its
+    float shadow, under the colour mask; blending (4.1.8) is :func:`blend_batch`,
+    called through ``links[LINK_BLEND]``."""
     cmask = si[S_COLOR_MASK]
     if cmask == 0:
         return
-    if si[S_BLEND_ON] == 0 and cmask == 15:
+    if si[S_BLEND_ON] != 0:
+        _blend(links[LINK_BLEND])(si, sfl, m, pos, col, alive, color, colorf, has_alpha)
+        return
+    if cmask == 15:
         # The common case in two loops: clamp and pack (vectorizes), then store.
         for i in range(m):
             o0 = _clamp01(col[0, i])
@@ -321,33 +345,47 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha):
     m1 = (cmask & 2) != 0
     m2 = (cmask & 4) != 0
     m3 = (cmask & 8) != 0
-    if si[S_BLEND_ON] == 0:
-        for i in range(m):
-            if alive[i] == 0:
-                continue
-            px = pos[0, i]
-            py = pos[1, i]
-            o0 = _clamp01(col[0, i])
-            o1 = _clamp01(col[1, i])
-            o2 = _clamp01(col[2, i])
-            o3 = _clamp01(col[3, i])
-            if not has_alpha:
-                o3 = _F1                     # no alpha bits: alpha reads back as 1
-            # Colour mask (spec 4.2.2), per channel: masked channels keep dst.
-            if not m0:
-                o0 = colorf[py, px, 0]
-            if not m1:
-                o1 = colorf[py, px, 1]
-            if not m2:
-                o2 = colorf[py, px, 2]
-            if not m3:
-                o3 = colorf[py, px, 3]
-            color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
-            colorf[py, px, 0] = o0
-            colorf[py, px, 1] = o1
-            colorf[py, px, 2] = o2
-            colorf[py, px, 3] = o3
-        return
+    for i in range(m):
+        if alive[i] == 0:
+            continue
+        px = pos[0, i]
+        py = pos[1, i]
+        o0 = _clamp01(col[0, i])
+        o1 = _clamp01(col[1, i])
+        o2 = _clamp01(col[2, i])
+        o3 = _clamp01(col[3, i])
+        if not has_alpha:
+            o3 = _F1                     # no alpha bits: alpha reads back as 1
+        # Colour mask (spec 4.2.2), per channel: masked channels keep dst.
+        if not m0:
+            o0 = colorf[py, px, 0]
+        if not m1:
+            o1 = colorf[py, px, 1]
+        if not m2:
+            o2 = colorf[py, px, 2]
+        if not m3:
+            o3 = colorf[py, px, 3]
+        color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
+        colorf[py, px, 0] = o0
+        colorf[py, px, 1] = o1
+        colorf[py, px, 2] = o2
+        colorf[py, px, 3] = o3
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
+    """Blend the alive fragments' colours (clamped) with the float shadow
+    (spec 4.1.8, softpipe's float tile), under the colour mask (4.2.2)."""
+    cmask = si[S_COLOR_MASK]
+    wmask = np.uint32(0)
+    for k in range(4):
+        if (cmask >> k) & 1:
+            wmask |= np.uint32(0xFF) << np.uint32(8 * k)
+    keep = ~wmask
+    m0 = (cmask & 1) != 0
+    m1 = (cmask & 2) != 0
+    m2 = (cmask & 4) != 0
+    m3 = (cmask & 8) != 0
     cr = sfl[F_BLEND_COLOR]
     cg = sfl[F_BLEND_COLOR + 1]
     cb = sfl[F_BLEND_COLOR + 2]
@@ -676,7 +714,8 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     sfl[fb + FU_BORDER:fb + FU_BORDER + 4], sfl[fb + FU_MIN_LOD],
                     sfl[fb + FU_MAX_LOD], sfl[fb + FU_BIAS], sfl[fb + FU_SWITCH],
                     sfl[fb + FU_MAX_ANISO], m, tc[u, 0], tc[u, 1], tc[u, 2], tc[u, 3], dv[u],
-                    src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS])
+                    src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS],
+                    links[LINK_ANISO])
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
             _combine_unit(si, sfl, u, nunits, m, src, arg)
@@ -696,7 +735,7 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         _alpha_test(si, sfl, m, col, alive)
     if tests and not early:
         _depth_stencil(si, m, pos, zq, alive, depth, stencil)
-    _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha)
+    _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, links)
 
 
 @njit(cache=True, inline="always")

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .link import INTERNAL
+from .link import INTERNAL, KernelSignature
 
 # VertexRecord columns
 R_COLOR = 0
@@ -397,13 +397,34 @@ def texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_ma
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
+def light_pass(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags, attrs,
+               back):
+    """Light every vertex (spec 2.14): colours into ``attrs`` (and ``back``, two-sided)."""
+    for i in range(rec.shape[0]):
+        light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags,
+                     attrs, back)
+
+
+#: :func:`light_pass` is called through its address, so a program that never
+#: lights never compiles lighting (kernels/link.py).
+LIGHT_PASS = KernelSignature.parse("lighting", (
+    "none(float32[:, ::1], float64[:, ::1], float32[:, ::1], float32, float32[:, ::1], "
+    "int64[:, ::1], float32[:, ::1], float32[::1], int64[::1], float32[:, ::1], "
+    "float32[:, ::1])"))
+_light_pass = LIGHT_PASS.call
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
-                 model_ambient, flags, unit_cols, modes, obj_planes, eye_planes, tex_mats):
+                 model_ambient, flags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
+                 lighter):
     """Clip coordinates and varyings of every vertex of a batch.
 
     Returns ``(clip, attrs, back)``: clip float64 (n, 4); attrs float32
     (n, 9 + 4 U) in VaryingLayout; back float32 (n, 8) (the back-face
-    colours, rows only filled with two-sided lighting).
+    colours, rows only filled with two-sided lighting).  ``lighter`` is the
+    entry point of :func:`light_pass` (:data:`LIGHT_PASS`; only called, and
+    only needed, when lighting is on).
     """
     n = pos.shape[0]
     eye = np.empty((n, 4), np.float64)
@@ -413,11 +434,11 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
     attrs = np.empty((n, V_TEX0 + 4 * nu), np.float32)
     two = flags[LG_ON] != 0 and flags[LG_TWO_SIDE] != 0
     back = np.empty((n if two else 0, 8), np.float32)
+    if flags[LG_ON]:
+        _light_pass(lighter)(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient,
+                             flags, attrs, back)
     for i in range(n):
-        if flags[LG_ON]:
-            light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambient,
-                         flags, attrs, back)
-        else:
+        if not flags[LG_ON]:
             # Lighting off: the current colours, clamped (spec 2.14.6).
             for c in range(8):
                 attrs[i, c] = _clamp01_np(rec[i, c])
