@@ -8,6 +8,7 @@ import numpy as np
 
 from .errors import GLError
 from .gl import _context
+from .pipeline import prefetch
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import GLState
 
@@ -86,6 +87,7 @@ class Context:
         self.width = width
         self.height = height
         self.framebuffer = self._new_framebuffer(width, height)
+        prefetch.start()       # an empty kernel cache: compile the back end alongside
         self.state = GLState(width, height)
         self.make_current()
 

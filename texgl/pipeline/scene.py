@@ -35,6 +35,7 @@ import numpy as np
 import numba
 from numba import typed, types
 
+from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
 from .kernels.tile import (N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
@@ -250,6 +251,7 @@ class Scene:
         """Run the frame: bin, then shade every tile (kernels/tile.py); then start anew."""
         if self.n == 0:
             return
+        prefetch.wait()        # a helper may be compiling the kernels below (prefetch.py)
         fb = self.fb
         nthreads = numba.get_num_threads()
         bin_start, bin_items, lane_start, lane_tiles, pixels = bin_primitives(

@@ -1,0 +1,66 @@
+"""Compiling the back end in a helper process on an empty kernel cache (pipeline/prefetch.py)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+from texgl.pipeline import prefetch
+
+ROOT = Path(__file__).resolve().parents[2]
+
+_MAKE_CONTEXT = textwrap.dedent(f"""
+    import sys
+    sys.path.insert(0, {str(ROOT)!r})
+    import texgl
+    from texgl.pipeline import prefetch
+    texgl.Context(4, 4)
+    proc = prefetch._state["proc"]
+    print("helper", proc is not None)
+    if proc is not None:
+        print("status", proc.wait(timeout=600))
+""")
+
+
+def _run(cache: Path, **env) -> str:
+    e = dict(os.environ, TEXGL_CACHE_DIR=str(cache), TEXGL_PROGRESS="0")
+    e.pop("TEXGL_PREFETCH", None)
+    e.update(env)
+    p = subprocess.run([sys.executable, "-c", _MAKE_CONTEXT], capture_output=True, text=True,
+                       timeout=900, env=e)
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+def test_an_empty_cache_compiles_the_back_end_in_a_helper_once(tmp_path):
+    out = _run(tmp_path)
+    if (os.cpu_count() or 1) < 2:               # one CPU: nothing to gain, no helper
+        assert "helper False" in out
+        return
+    assert "helper True" in out and "status 0" in out
+    assert list(tmp_path.rglob(prefetch._MARKER)), "the helper wrote no marker"
+    assert not list(tmp_path.rglob(prefetch._LOCK)), "the helper left its lock"
+    # Compiled: the next process starts no helper.
+    assert "helper False" in _run(tmp_path)
+
+
+def test_prefetch_can_be_turned_off(tmp_path):
+    assert "helper False" in _run(tmp_path, TEXGL_PREFETCH="0")
+    assert not list(tmp_path.rglob(prefetch._MARKER))
+
+
+def test_a_dead_helpers_lock_is_not_waited_for(tmp_path, monkeypatch):
+    monkeypatch.setenv("TEXGL_CACHE_DIR", str(tmp_path))
+    monkeypatch.setitem(prefetch._state, "waited", False)
+    monkeypatch.setitem(prefetch._state, "proc", None)
+    from texgl import _cache
+    monkeypatch.setitem(_cache._state, "dir", None)
+    marker, lock = prefetch._paths()
+    p = subprocess.Popen([sys.executable, "-c", "pass"])
+    p.wait()
+    lock.write_text(str(p.pid))                 # a process id that no longer runs
+    prefetch.wait()
+    assert not lock.exists()
