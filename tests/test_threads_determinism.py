@@ -5,8 +5,9 @@
 * Contexts drawing in several threads at once do not disturb each other:
   every thread's image equals the same scene rendered alone.
 * Rendering is deterministic: every registry scene is bit-identical with
-  Numba's thread pool at 1 and at 2 threads, and when rendered twice in a
-  row.  (The tile-size variant belongs with the tiled renderer.)
+  Numba's thread pool at 1 and at 2 threads, when rendered twice in a row,
+  and with 16-pixel instead of 64-pixel tiles (the deferred frame's bins and
+  float shadow are per tile, pipeline/scene.py).
 """
 
 from __future__ import annotations
@@ -166,3 +167,14 @@ def test_every_scene_is_bit_identical_with_1_and_2_threads(renders):
 def test_every_scene_is_bit_identical_when_rendered_twice(renders):
     differ = [n for n in REGISTRY if not np.array_equal(renders[1][n], renders[2][n])]
     assert not differ, f"differ between two runs: {differ}"
+
+
+def test_every_scene_is_bit_identical_with_another_tile_size(renders, monkeypatch):
+    import functools
+
+    import texgl.context
+    from texgl.pipeline.framebuffer import Framebuffer
+    monkeypatch.setattr(texgl.context, "Framebuffer", functools.partial(Framebuffer, tile=16))
+    small = {name: render_texgl(sc) for name, sc in REGISTRY.items()}
+    differ = [n for n in REGISTRY if not np.array_equal(renders[1][n], small[n])]
+    assert not differ, f"differ between 64- and 16-pixel tiles: {differ}"
