@@ -178,3 +178,67 @@ def test_every_scene_is_bit_identical_with_another_tile_size(renders, monkeypatc
     small = {name: render_texgl(sc) for name, sc in REGISTRY.items()}
     differ = [n for n in REGISTRY if not np.array_equal(renders[1][n], small[n])]
     assert not differ, f"differ between 64- and 16-pixel tiles: {differ}"
+
+
+def test_a_forked_child_draws_with_threads(tmp_path):
+    """The lanes' thread pool survives fork(): a child made after a parallel frame
+    renders its own (multiprocessing's default start method on Linux is fork)."""
+    import multiprocessing as mp
+    name = next(iter(REGISTRY))
+    expected = render_texgl(REGISTRY[name], size=(256, 256))   # uses (starts) the pool
+    ctx = mp.get_context("fork")
+    with ctx.Pool(1) as pool:
+        got = pool.apply_async(_render_in_child, (name,)).get(timeout=300)
+    assert np.array_equal(got, expected)
+
+
+def _render_in_child(name):
+    return render_texgl(REGISTRY[name], size=(256, 256))
+
+
+def _two_unrelated_draws(order):
+    """A textured, blended quad on the left and a lit sphere on the right, in ``order``."""
+    ctx = texgl.Context(96, 64)
+    GL.glClearColor(0.2, 0.3, 0.4, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    img = (np.indices((8, 8)).sum(0) % 2 * 255).astype(np.uint8)
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_LUMINANCE, 8, 8, 0, GL.GL_LUMINANCE,
+                    GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR)
+
+    def quad():
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glColor4f(1.0, 0.8, 0.6, 0.7)
+        GL.glBegin(GL.GL_QUADS)
+        for s, t, x, y in ((0, 0, -0.95, -0.8), (1, 0, -0.1, -0.8), (1, 1, -0.1, 0.8),
+                           (0, 1, -0.95, 0.8)):
+            GL.glTexCoord2f(s, t)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+        GL.glDisable(GL.GL_BLEND)
+        GL.glDisable(GL.GL_TEXTURE_2D)
+
+    def sphere():
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glPushMatrix()
+        GL.glTranslatef(0.5, 0.0, 0.0)
+        GLU.gluSphere(GLU.gluNewQuadric(), 0.35, 16, 12)
+        GL.glPopMatrix()
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        GL.glDisable(GL.GL_LIGHTING)
+
+    for draw in ((quad, sphere) if order == 0 else (sphere, quad)):
+        draw()
+    return np.asarray(ctx.image())
+
+
+def test_the_order_of_unrelated_draws_does_not_change_the_image():
+    a, b = _two_unrelated_draws(0), _two_unrelated_draws(1)
+    assert (a != a[0, 0]).any(axis=2).sum() > 500          # both drawn
+    assert np.array_equal(a, b)

@@ -29,6 +29,7 @@ of threads.  Each state row names the shader it uses by entry point
 
 from __future__ import annotations
 
+import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -295,6 +296,15 @@ def _pool() -> ThreadPoolExecutor:
         _POOL = ThreadPoolExecutor(max_workers=numba.config.NUMBA_NUM_THREADS,
                                    thread_name_prefix="texgl-tiles")
     return _POOL
+
+
+def _forget_pool() -> None:
+    # A forked child has the pool object but none of its threads: make a new one.
+    global _POOL
+    _POOL = None
+
+
+os.register_at_fork(after_in_child=_forget_pool)
 
 
 def _links(texturing: bool, blending: bool, anisotropy: bool) -> np.ndarray:
