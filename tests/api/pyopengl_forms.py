@@ -29,6 +29,8 @@ CALLS = {
     "genLists": "glGenLists(2)",
     "genLists_ctypes_arg": "glGenLists(GLsizei(2))",
     "genBuffers_1": "glGenBuffers(1)",
+    "genBuffers_ctypes_out": "out = (GLuint * 2)()\nglGenBuffers(2, out)",
+    "genBuffers_numpy_out": "out = np.zeros(3, np.uint32)\nglGenBuffers(3, out)",
     "getFloatv_matrix": "glGetFloatv(GL_MODELVIEW_MATRIX)",
     "getFloatv_scalar": "glGetFloatv(GL_LINE_WIDTH)",
     "getFloatv_ctypes_out": "out = (GLfloat * 16)()\nglGetFloatv(GL_MODELVIEW_MATRIX, out)",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -64,3 +65,23 @@ def test_warmup_rejects_a_bad_size(capsys):
     status = main(["warmup", "--size", "0"])
     _, err = capsys.readouterr()
     assert status == 2 and err.startswith("texgl warmup: error: ") and "--size" in err
+
+
+def _cli_stderr(tmp_path, *argv) -> str:
+    env = dict(os.environ, TEXGL_PROGRESS="1")
+    p = subprocess.run([sys.executable, "-m", "texgl.cli", *argv], capture_output=True, text=True,
+                       timeout=600, env=env, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    return p.stderr
+
+
+def test_long_commands_show_a_progress_bar(tmp_path):
+    from texgl.scenes import REGISTRY
+    n = len(REGISTRY)
+    err = _cli_stderr(tmp_path, "warmup", "--size", "8")
+    assert f"texgl warmup: {n}/{n}" in err                     # tqdm: name, count ...
+    assert "00:" in err                                        # ... and the elapsed time
+    err = _cli_stderr(tmp_path, "gallery", "--size", "32", str(tmp_path / "out"), "minification")
+    done = re.findall(r"atlas: (\d+)/(\d+)", err)
+    assert done and done[-1][0] == done[-1][1] != "0", err       # the atlas's bar, to the end
+    assert (tmp_path / "out" / "index.html").exists()

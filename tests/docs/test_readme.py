@@ -66,3 +66,14 @@ def test_readme_points_to_the_speed_table_and_the_atlas():
     assert "## texgl or PyOpenGL with Mesa?" in text
     assert "](#speed)" in text and "\n## Speed\n" in text
     assert "texgl gallery --catalogue" in text and "--compare-mesa" in text
+
+
+def test_the_corpus_counts_in_the_readme_are_the_tests():
+    """The README's "N of the M run unchanged and match Mesa" is what tests/corpus expects."""
+    from collections import Counter
+
+    from tests.corpus.test_pyopengl_demo import PROGRAMS
+    got = re.search(r"\*\*(\d+) of the (\d+) run\s+unchanged and match Mesa\*\*", README.read_text())
+    assert got, "the README no longer states the corpus counts"
+    kinds = Counter(p.expect for p in PROGRAMS.values())
+    assert (int(got.group(1)), int(got.group(2))) == (kinds["match"], len(PROGRAMS))
