@@ -1,7 +1,7 @@
 """Telling the user that texgl's kernels are being compiled, instead of hanging silently.
 
-The first frame on a machine compiles texgl's Numba kernels (a minute or
-two); later runs load them from the cache (texgl/_cache.py).  When a
+The first frame on a machine compiles texgl's Numba kernels (about half a
+minute on two cores); later runs load them from the cache (texgl/_cache.py).  When a
 compile of texgl's own kernels runs for longer than :data:`NOTICE_AFTER`
 seconds, one line on stderr says what is happening and a bar counts the
 kernels compiled.  The line is shown once per kernel tree on the machine
@@ -91,7 +91,7 @@ class _Notice:
                 _write_marker()
                 from . import _cache
                 print("texgl: compiling its rendering kernels for this machine (once; about "
-                      "one to two minutes, cached in "
+                      "half a minute to a minute, cached in "
                       f"{_cache.numba_cache_dir()}). `texgl warmup` does it ahead of time.",
                       file=sys.stderr, flush=True)
             from ._progress import enabled
