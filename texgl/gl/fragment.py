@@ -165,7 +165,9 @@ def glClear(mask):
     x0, y0, x1, y1 = draw_bounds(ctx)
     record_clear(
         ctx.framebuffer,
-        color=fr.clear_color if mask & K.GL_COLOR_BUFFER_BIT else None,
+        # glDrawBuffer(GL_NONE): no colour buffer to clear (spec 4.2.1, 4.2.3).
+        color=(fr.clear_color if mask & K.GL_COLOR_BUFFER_BIT and fr.draw_buffer != K.GL_NONE
+               else None),
         depth=fr.clear_depth if mask & K.GL_DEPTH_BUFFER_BIT else None,
         stencil=fr.clear_stencil if mask & K.GL_STENCIL_BUFFER_BIT else None,
         color_mask=fr.color_mask,

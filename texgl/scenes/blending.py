@@ -154,6 +154,32 @@ def color_mask(GL, GLU):
     GL.glColorMask(True, True, True, True)
 
 
+@scene(64, 64, tags=("draw_buffer", "depth", "clear"))
+def draw_buffer_none_depth_prepass(GL, GLU):
+    """glDrawBuffer(GL_NONE) writes no colour, clears none, but still writes depth (spec
+    4.2.1): a depth-only pre-pass of a triangle then leaves a hole in a farther quad."""
+    ortho(GL, 64, 64)
+    GL.glClearColor(0.2, 0.3, 0.6, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDrawBuffer(GL.GL_NONE)
+    GL.glClearColor(1.0, 1.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)          # no colour buffer selected: nothing cleared
+    GL.glBegin(GL.GL_TRIANGLES)                 # near: glOrtho(.., -1, 1) puts z = 0.5 at depth 0.25
+    GL.glColor3f(1, 0, 0); GL.glVertex3f(8.3, 6.6, 0.5)
+    GL.glColor3f(1, 0, 0); GL.glVertex3f(55.7, 12.2, 0.5)
+    GL.glColor3f(1, 0, 0); GL.glVertex3f(30.1, 57.4, 0.5)
+    GL.glEnd()
+    GL.glDrawBuffer(GL.GL_FRONT)
+    GL.glBegin(GL.GL_QUADS)                     # far (depth 0.75): hidden behind the triangle
+    GL.glColor3f(0.1, 0.8, 0.2); GL.glVertex3f(2.5, 2.5, -0.5)
+    GL.glColor3f(0.1, 0.8, 0.2); GL.glVertex3f(61.5, 2.5, -0.5)
+    GL.glColor3f(0.9, 0.8, 0.2); GL.glVertex3f(61.5, 61.5, -0.5)
+    GL.glColor3f(0.9, 0.8, 0.2); GL.glVertex3f(2.5, 61.5, -0.5)
+    GL.glEnd()
+    GL.glDisable(GL.GL_DEPTH_TEST)
+
+
 @scene(64, 64, tags=("scissor", "clear"))
 def scissor_clear_draw(GL, GLU):
     """glScissor limits both glClear and drawing: nested scissored clears and a clipped triangle."""

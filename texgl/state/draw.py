@@ -31,8 +31,19 @@ def fragment_ops_params(st) -> FragmentOpsParams:
         blend=BlendParams(fr.blend_src_rgb, fr.blend_dst_rgb, fr.blend_src_alpha,
                           fr.blend_dst_alpha, fr.blend_eq_rgb, fr.blend_eq_alpha,
                           tuple(fr.blend_color)) if fr.blend else None,
-        color_mask=tuple(fr.color_mask),
+        color_mask=_written_channels(fr),
     )
+
+
+_GL_NONE = 0
+
+
+def _written_channels(fr) -> tuple:
+    """The colour mask, or no channel at all when glDrawBuffer(GL_NONE) selected no
+    colour buffer (spec 4.2.1: fragments still update depth and stencil)."""
+    if fr.draw_buffer == _GL_NONE:
+        return (False, False, False, False)
+    return tuple(fr.color_mask)
 
 
 def draw_bounds(ctx) -> tuple:
