@@ -798,7 +798,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--frames", type=int, default=1, metavar="N",
                    help="frames of glutMainLoop before the windows are saved (default 1)")
     p.add_argument("--keys", metavar="SPEC",
-                   help="key presses to feed the programs (not supported by this texgl yet)")
+                   help="scripted input for every program, as `texgl run --keys` takes it")
+    p.add_argument("--every-frame", action="store_true",
+                   help="save every frame (DIR/NAME-frames/0001.png, ...), not only the last")
     p.add_argument("--timeout", type=float, default=60.0, metavar="S",
                    help="seconds before a program is killed (default 60)")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")

@@ -340,6 +340,24 @@ def test_run_programs_crash_and_hang_reported_others_go_on(client, programs, tmp
     assert "bob forgot" in (out / "bob_main.stderr.txt").read_text()
 
 
+def test_run_programs_every_frame(client, programs, tmp_path, monkeypatch):
+    """every_frame saves each frame, numbered, beside the last one as usual."""
+    path = programs / "alice" / "main.py"
+    out = tmp_path / "out"
+    rep = batch.run_programs([path], frames=3, client=client, output=out, timeout=60,
+                             every_frame=True)
+    (alice,) = rep.results
+    n = alice.name
+    assert alice.status == "ok"
+    assert sorted(alice.files) == [f"{n}-frames/0001.png", f"{n}-frames/0002.png",
+                                   f"{n}-frames/0003.png", f"{n}.png"]
+    frames = [read_png(out / f"{n}-frames" / f"{k:04d}.png") for k in (1, 2, 3)]
+    want = _serial_program(path, 3, tmp_path, monkeypatch)
+    assert np.array_equal(frames[2], want) and np.array_equal(read_png(out / f"{n}.png"), want)
+    assert not np.array_equal(frames[0], frames[2])            # the program animates
+    assert frames[0][0, 0].tolist() != want[0, 0].tolist()
+
+
 def test_run_programs_bad_keys_fail_before_running(programs, tmp_path, capsys):
     with pytest.raises(ValueError, match="keys"):
         batch.run_programs([programs / "hang.py"], keys="a,nosuchkey", output=None)

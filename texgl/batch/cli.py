@@ -86,6 +86,7 @@ def cmd_programs(args) -> int:
     try:
         client = _client(args)
         report = run_programs(args.programs, frames=args.frames, keys=args.keys, client=client,
+                              every_frame=args.every_frame,
                               output=args.out, timeout=args.timeout, workers=args.workers,
                               progress=not args.quiet)
     except USAGE_ERRORS as e:

@@ -115,8 +115,17 @@ def _keys_env(keys, frames: int) -> dict:
     return {"TEXGL_GLUT_KEYS": spec, "TEXGL_GLUT_FRAMES": str(max(frames, len(events) + 1))}
 
 
+def _file_name(name: str, f: dict) -> str:
+    """Where one saved window image goes: NAME[-id].png, or NAME-frames/NNNN[-id].png."""
+    suffix = "" if f["window"] is None else f"-{f['window']}"
+    if f.get("frame") is None:
+        return f"{name}{suffix}.png"
+    return f"{name}-frames/{f['frame']:04d}{suffix}.png"
+
+
 def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
-                 timeout: float = 60.0, workers=None, progress=None) -> ProgramsReport:
+                 timeout: float = 60.0, workers=None, progress=None,
+                 every_frame: bool = False) -> ProgramsReport:
     """Run unchanged PyOpenGL/GLUT programs headless on a Dask cluster, one task each.
 
     Each program runs as ``texgl run PROG`` does (texgl serves its
@@ -139,7 +148,9 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
     client : None, str or distributed.Client
         As for :func:`render_sweep`.
     output : None, str or Path
-        A folder: ``NAME.png`` (window 1), ``NAME-<id>.png`` (other windows),
+        A folder: ``NAME.png`` (window 1's last frame), ``NAME-<id>.png``
+        (other windows), with ``every_frame`` also ``NAME-frames/0001.png``,
+        ``0002.png``, ... (``0001-<id>.png`` for other windows),
         ``NAME.stderr.txt`` (when it wrote to stderr) and ``programs.json``
         (every program's status, exit code, files and checksums; written
         atomically at the end).  None: the images stay in the results.
@@ -149,6 +160,9 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
         Worker processes of the local cluster.
     progress : bool or callable, optional
         As for :func:`render_sweep`.
+    every_frame : bool
+        Save every frame of every window, not only the last (``texgl run
+        --output frame%04d.png``).
 
     Returns
     -------
@@ -187,7 +201,9 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
         for f in res["files"]:
             r.checksums.append(f["checksum"])
             if out is not None:
-                fname = f"{names[i]}.png" if f["window"] is None else f"{names[i]}-{f['window']}.png"
+                fname = _file_name(names[i], f)
+                if f.get("frame") is not None:
+                    (out / f"{names[i]}-frames").mkdir(exist_ok=True)
                 atomic_write(out / fname, f["data"])
                 r.files.append(fname)
             else:
@@ -205,7 +221,8 @@ def run_programs(paths, frames: int = 1, keys=None, client=None, output=None, *,
     with cluster.connect(client, workers) as c:
         window = max(8, 4 * cluster.total_threads(c))
         bar = cluster.Progress(progress, len(paths), "texgl programs", unit="program")
-        jobs = ((i, (str(p.resolve()), p.read_bytes(), frames, float(timeout), i, keys_env))
+        jobs = ((i, (str(p.resolve()), p.read_bytes(), frames, float(timeout), i, keys_env,
+                     bool(every_frame)))
                 for i, p in enumerate(paths))
         t0 = time.perf_counter()
         try:

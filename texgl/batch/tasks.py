@@ -12,6 +12,7 @@ import hashlib
 import inspect
 import io
 import json
+import re
 import os
 import signal
 import subprocess
@@ -359,14 +360,16 @@ def _tail(data: bytes) -> str:
 
 
 def program_task(path: str, source: bytes, frames: int, timeout: float, index: int,
-                 keys_env: dict | None = None) -> dict:
+                 keys_env: dict | None = None, every_frame: bool = False) -> dict:
     """Worker side of run_programs: ``texgl run PROG`` in a child process, with a timeout.
 
     The child is what makes a crash (even a segfault or ``os._exit``) or a
     hang cost one program and not the worker.  It runs the program in its
     own folder (so relative texture paths resolve) if the worker can see
     the file, else from a copy of ``source`` in a temporary folder; the
-    windows are saved by TEXGL_GLUT_OUTPUT after TEXGL_GLUT_FRAMES frames.
+    windows are saved by TEXGL_GLUT_OUTPUT after TEXGL_GLUT_FRAMES frames
+    (``every_frame``: every frame, numbered, and each window's last one as
+    without it).
     """
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="texgl-run-") as tmp:
@@ -378,7 +381,8 @@ def program_task(path: str, source: bytes, frames: int, timeout: float, index: i
         os.mkdir(outdir)
         env = dict(os.environ)
         env["TEXGL_GLUT_FRAMES"] = str(int(frames))
-        env["TEXGL_GLUT_OUTPUT"] = os.path.join(outdir, "window.png")
+        env["TEXGL_GLUT_OUTPUT"] = os.path.join(outdir, "window%04d.png" if every_frame
+                                                else "window.png")
         env.update(keys_env or {})
         # The child must run the same texgl as this worker (a source tree on
         # sys.path, not necessarily the installed one).
@@ -407,15 +411,34 @@ def program_task(path: str, source: bytes, frames: int, timeout: float, index: i
                     checksum = image_checksum(img)
                 except Exception:              # a half-written file of a killed child
                     continue
-                # window.png is the first window, window-<id>.png the others.
-                files.append({"window": name[len("window"):-len(".png")].lstrip("-") or None,
+                # window.png / window0007.png is the first window, window-<id>.png /
+                # window0007-<id>.png the others.
+                m = _WINDOW_FILE.fullmatch(name)
+                if m is None:
+                    continue
+                files.append({"window": m.group(2), "frame": int(m.group(1)) if m.group(1) else None,
                               "data": data, "checksum": checksum})
+        if every_frame:
+            files += _last_frames(files)
     if status == "ok" and not files:
         status = "failed"
         err = (err or b"") + b"\ntexgl batch: the program saved no window (did it reach glutMainLoop?)\n"
     return {"index": index, "path": path, "status": status, "exit_code": code,
             "stdout": _tail(out), "stderr": _tail(err),
             "files": files, "seconds": time.perf_counter() - t0, "timeout": timeout}
+
+
+_WINDOW_FILE = re.compile(r"window(\d+)?(?:-(\d+))?\.png")
+
+
+def _last_frames(files: list) -> list:
+    """Each window's highest-numbered frame again, as the un-numbered file."""
+    last = {}
+    for f in files:
+        if f["frame"] is not None and (f["window"] not in last
+                                       or f["frame"] > last[f["window"]]["frame"]):
+            last[f["window"]] = f
+    return [dict(f, frame=None) for f in last.values()]
 
 
 # --- one gallery scene ------------------------------------------------------------------------
