@@ -7,7 +7,8 @@ seconds, one line on stderr says what is happening and a bar counts the
 kernels compiled.  The line is shown once per kernel tree on the machine
 (a marker file next to the compiled kernels): once per texgl version, the
 only other time everything is compiled again.  ``TEXGL_PROGRESS=0`` turns
-off the bar, not the line.
+off the bar, not the line; ``TEXGL_COMPILE_NOTICE=0`` both (the helper
+process of texgl/pipeline/prefetch.py runs with it).
 
 How: a listener on Numba's ``numba:compile`` events (numba.core.event)
 follows texgl's compiles; a timer started by the first one prints the
@@ -83,6 +84,8 @@ class _Notice:
 
     def _fire(self) -> None:
         with self.lock:
+            if self.timer is not threading.current_thread():
+                return                          # cancelled, or replaced by a newer timer
             self.timer = None
             if self.depth == 0 or self.silent:
                 return
@@ -95,7 +98,7 @@ class _Notice:
                       f"{_cache.numba_cache_dir()}). `texgl warmup` does it ahead of time.",
                       file=sys.stderr, flush=True)
             from ._progress import enabled
-            if enabled():
+            if enabled() and self.bar is None:
                 from tqdm import tqdm
                 self.bar = tqdm(desc="texgl: compiling kernels", unit=" kernels", file=sys.stderr,
                                 dynamic_ncols=True, mininterval=0.5, leave=False)
@@ -154,7 +157,7 @@ def install() -> None:
     """Listen to Numba's compile events (idempotent)."""
     from numba.core import event
 
-    if getattr(install, "_done", False):
+    if getattr(install, "_done", False) or os.environ.get("TEXGL_COMPILE_NOTICE", "1") == "0":
         return
 
     class _Listener(event.Listener):

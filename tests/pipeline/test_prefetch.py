@@ -61,6 +61,22 @@ def test_a_dead_helpers_lock_is_not_waited_for(tmp_path, monkeypatch):
     marker, lock = prefetch._paths()
     p = subprocess.Popen([sys.executable, "-c", "pass"])
     p.wait()
-    lock.write_text(str(p.pid))                 # a process id that no longer runs
+    lock.write_text(prefetch._lock_text(p.pid))  # a process id that no longer runs
     prefetch.wait()
     assert not lock.exists()
+
+
+def test_an_old_or_dead_lock_is_taken_over(tmp_path):
+    lock = tmp_path / prefetch._LOCK
+    assert prefetch._take(lock) and lock.read_text() == prefetch._lock_text(os.getpid())
+    assert not prefetch._take(lock)             # held by a live process (this one)
+    p = subprocess.Popen([sys.executable, "-c", "pass"])
+    p.wait()
+    lock.write_text(prefetch._lock_text(p.pid))
+    assert prefetch._take(lock)                 # its process is gone
+    lock.write_text("elsewhere 1")              # another host's lock, fresh: respected
+    assert not prefetch._take(lock)
+    old = lock.stat().st_mtime - prefetch.WAIT_LIMIT - 10
+    os.utime(lock, (old, old))                  # ... until it is older than the wait limit
+    assert prefetch._take(lock)
+    assert not list(tmp_path.glob("*.tmp"))

@@ -10,9 +10,11 @@ compiles the back end into the shared cache while this process goes on;
 the first flush calls :func:`wait`, then loads the back end from the cache.
 
 Only one process per cache compiles the back end: a lock file next to the
-compiled kernels holds the helper's process id; other processes (Dask
-workers, parallel test runs) wait for it instead of compiling the same
-kernels.  A marker file says the back end is compiled; with it present,
+compiled kernels, created atomically, names the host and process id of the
+helper; other processes (Dask workers, parallel test runs) wait for it
+instead of compiling the same kernels.  A lock whose process is gone, or one
+older than :data:`WAIT_LIMIT`, is stale and taken over.  The helper checks
+that it compiles into the same kernel tree before it writes the marker.  A marker file says the back end is compiled; with it present,
 :func:`start` costs one ``stat``.  ``TEXGL_PREFETCH=0`` turns all of this off
 (the back end then compiles at the first flush, in the process itself), as
 does a machine with one CPU.
@@ -21,8 +23,10 @@ does a machine with one CPU.
 from __future__ import annotations
 
 import os
+import socket
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -33,6 +37,7 @@ _MARKER = ".tile-kernels-compiled"
 _LOCK = ".tile-kernels-compiling"
 
 _state = {"started": False, "proc": None, "waited": False}
+_WAIT_LOCK = threading.Lock()
 
 
 def _enabled() -> bool:
@@ -54,73 +59,135 @@ def start() -> None:
     _state["started"] = True
     try:
         marker, lock = _paths()
-        if marker.exists():
-            return
-        fd = os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
-    except FileExistsError:
-        return                                  # another process is compiling it
+        if marker.exists() or not _take(lock):
+            return                              # compiled, or another process compiles it
     except OSError:
         return                                  # no cache to share: compile here
     import texgl
     from .. import _cache
     pkg_root = str(Path(texgl.__file__).resolve().parents[1])
-    env = dict(os.environ, TEXGL_PREFETCH="0", TEXGL_PROGRESS="0",
+    env = dict(os.environ, TEXGL_PREFETCH="0", TEXGL_PROGRESS="0", TEXGL_COMPILE_NOTICE="0",
                TEXGL_CACHE_DIR=str(_cache.cache_dir(create=True)),
                PYTHONPATH=os.pathsep.join([pkg_root] + [p for p in os.environ.get(
                    "PYTHONPATH", "").split(os.pathsep) if p]))
+    # -P: the helper's current directory must not shadow texgl or numba; the
+    # parent's interpreter flags (-s, -E, ...) go along, so it imports the same ones.
+    cmd = [sys.executable, "-P", *subprocess._args_from_interpreter_flags(), "-m",
+           "texgl.pipeline.prefetch", str(lock), str(marker.parent)]
     try:
-        proc = subprocess.Popen([sys.executable, "-m", "texgl.pipeline.prefetch", str(lock)],
-                                env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL, start_new_session=True)
+        proc = subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
     except OSError:
-        os.close(fd)
         lock.unlink(missing_ok=True)
         return
-    os.write(fd, str(proc.pid).encode())
-    os.close(fd)
+    _write_lock(lock, proc.pid)
     _state["proc"] = proc
+
+
+def _lock_text(pid: int) -> str:
+    return f"{socket.gethostname()} {pid}"
+
+
+def _write_lock(lock: Path, pid: int) -> None:
+    tmp = lock.with_name(f"{lock.name}.{os.getpid()}.tmp")
+    tmp.write_text(_lock_text(pid))
+    os.replace(tmp, lock)
+
+
+def _take(lock: Path) -> bool:
+    """Create ``lock`` holding this process's id, atomically; False if it exists
+    and is not stale (:func:`_stale`)."""
+    tmp = lock.with_name(f"{lock.name}.{os.getpid()}.tmp")
+    tmp.write_text(_lock_text(os.getpid()))
+    try:
+        for _ in range(2):
+            try:
+                os.link(tmp, lock)              # fails if the lock exists
+                return True
+            except FileExistsError:
+                if not _stale(lock):
+                    return False
+                lock.unlink(missing_ok=True)
+        return False
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def _stale(lock: Path) -> bool:
+    """A lock whose compiler cannot still be compiling: older than WAIT_LIMIT, or
+    naming a process of this host that no longer runs."""
+    try:
+        if time.time() - lock.stat().st_mtime > WAIT_LIMIT:
+            return True
+        host, pid = lock.read_text().split()
+        pid = int(pid)
+    except (OSError, ValueError):
+        return False                            # gone, or being replaced
+    if host != socket.gethostname():
+        return False                            # another machine's: only its age tells
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:
+        return False
+    return False
 
 
 def wait() -> None:
     """Before the first flush: let a helper that compiles the back end finish."""
-    if _state["waited"]:
+    if _state["waited"] or not _enabled():
         return
-    _state["waited"] = True
+    with _WAIT_LOCK:                            # every thread waits for the same helper
+        if _state["waited"]:
+            return
+        try:
+            _wait_for_helper()
+        finally:
+            _state["waited"] = True
+
+
+def _wait_for_helper() -> None:
     proc = _state["proc"]
     if proc is not None:
+        if proc.poll() is None:
+            _say_waiting()
         try:
             proc.wait(timeout=WAIT_LIMIT)
         except subprocess.TimeoutExpired:
             proc.kill()
-        return
-    if not _enabled():
+            proc.wait()
         return
     try:
         marker, lock = _paths()
     except OSError:
         return
+    said = False
     t0 = time.monotonic()
     while lock.exists() and not marker.exists() and time.monotonic() - t0 < WAIT_LIMIT:
-        if not _alive(lock):
+        if _stale(lock):
             lock.unlink(missing_ok=True)        # its compiler died: compile here
             return
+        if not said:
+            _say_waiting()
+            said = True
         time.sleep(0.2)
 
 
-def _alive(lock: Path) -> bool:
-    try:
-        pid = int(lock.read_text() or "0")
-    except (OSError, ValueError):
-        return True                             # being written: assume alive
-    if pid <= 0:
-        return True
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
+def _say_waiting() -> None:
+    from .._progress import enabled
+    if enabled():
+        print("texgl: waiting for the kernels a second process is compiling", file=sys.stderr,
+              flush=True)
+
+
+def _forget_helper() -> None:
+    # A forked child did not start the helper: it waits on the lock file instead.
+    _state["proc"] = None
+
+
+os.register_at_fork(after_in_child=_forget_helper)
 
 
 def _compile_back_end() -> None:
@@ -138,14 +205,17 @@ def _compile_back_end() -> None:
 
 
 def _main(argv: list[str]) -> int:
-    lock = Path(argv[0])
+    lock, expected = Path(argv[0]), Path(argv[1])
     ok = False
     try:
+        from .. import _cache
+        if _cache.numba_cache_dir(create=True).resolve() != expected.resolve():
+            return 1                            # another texgl or numba: its kernels, not ours
         _compile_back_end()
         ok = True
     finally:
         if ok:
-            (lock.parent / _MARKER).touch()
+            (expected / _MARKER).touch()
         lock.unlink(missing_ok=True)
     return 0
 

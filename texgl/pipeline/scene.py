@@ -30,7 +30,7 @@ of threads.  Each state row names the shader it uses by entry point
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, wait
 
 import numpy as np
 import numba
@@ -166,12 +166,12 @@ class Scene:
         box = (int(ints[L.C_X0]), int(ints[L.C_Y0]), int(ints[L.C_X1]), int(ints[L.C_Y1]))
         if box[2] <= box[0] or box[3] <= box[1]:
             return
+        self.reserve(1, 0)              # first: a full frame runs now and starts anew
         if self.n_clears == self.clear_i.shape[0]:
             self.clear_i = _Grow.grow(self.clear_i, self.n_clears + 1)
             self.clear_f = _Grow.grow(self.clear_f, self.n_clears + 1)
         self.clear_i[self.n_clears] = ints
         self.clear_f[self.n_clears] = color
-        self.reserve(1, 0)
         n = self.n
         self.kind[n] = L.CLEAR
         self.state[n] = -1
@@ -203,6 +203,8 @@ class Scene:
         order = np.argsort(tile_of, kind="stable")
         tiles, first = np.unique(tile_of[order], return_index=True)
         counts = np.diff(np.append(first, n))
+        k = int(np.asarray(flat_varyings).shape[0])
+        self.reserve(len(tiles), 3 * (k + 2))   # first: a full frame runs now and starts anew
         base = self.n_frags
         need = base + n
         if need > self.frag_z.shape[0]:
@@ -214,8 +216,6 @@ class Scene:
         self.frag_z[base:need] = np.broadcast_to(np.asarray(z, np.float64), (n,))[order]
         self.frag_rgba[base:need] = np.asarray(rgba, np.float32)[order]
         self.n_frags = need
-        k = int(np.asarray(flat_varyings).shape[0])
-        self.reserve(len(tiles), 3 * (k + 2))
         row = self.state_row(state)
         o = self.n_planes
         pl = np.zeros((k + 2, 3))
@@ -272,16 +272,22 @@ class Scene:
         link = _links(bool(self.blobs), bool((rows[:, L.S_BLEND_ON] != 0).any()),
                       bool((rows[:, L.S_UNIT0 + L.U_ANISO:L.S_UNIT0 + L.MAX_UNITS * L.U_STRIDE:
                                  L.U_STRIDE] != 0).any()))
-        if serial:
-            execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
-        else:
-            lanes = [lane_tiles[lane_start[i]:lane_start[i + 1]]
-                     for i in range(lane_start.shape[0] - 1)]
-            futures = [_pool().submit(execute_lane, lane, scene_t, state_t, fb_t, tex, shaders,
-                                      link) for lane in lanes if lane.shape[0]]
-            for f in futures:
-                f.result()
-        self._reset()
+        futures = []
+        try:
+            if serial:
+                execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
+            else:
+                lanes = [lane_tiles[lane_start[i]:lane_start[i + 1]]
+                         for i in range(lane_start.shape[0] - 1)]
+                futures = [_pool().submit(execute_lane, lane, scene_t, state_t, fb_t, tex,
+                                          shaders, link) for lane in lanes if lane.shape[0]]
+                for f in futures:
+                    f.result()
+        finally:
+            # Whatever happened (an error, Ctrl-C), no lane is left writing and the
+            # frame is not run a second time by the next flush.
+            wait(futures)
+            self._reset()
 
 
 _POOL = None

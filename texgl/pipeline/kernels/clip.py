@@ -72,7 +72,7 @@ def _grow_i64(a, size):
     return b
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def clip_triangle_polygons(clip, attrs, dist, tris, cand, masks, planes, edges_in, n_view_planes):
     """Clip the candidate triangles polygon-wise and fan them back into triangles.
 

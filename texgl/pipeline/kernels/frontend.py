@@ -114,7 +114,7 @@ def link(out: np.ndarray, kind: int, lighting: bool) -> None:
         out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def wide_line_quads(win, lines, width):
     """Mesa draw_pipe_wide_line.c: each line as two triangles (corners P, vertices pv).
 

@@ -29,12 +29,15 @@ from numba.extending import intrinsic
 
 # Calls through a first-class function are "experimental" to Numba; the
 # feature used here (call a compiled function by its address) is stable.
-warnings.filterwarnings("ignore", category=errors.NumbaExperimentalFeatureWarning)
+warnings.filterwarnings("ignore", message="First-class function type feature is experimental",
+                        category=errors.NumbaExperimentalFeatureWarning)
 
 
-#: Options for kernels only ever called from other kernels: Numba then builds
-#: neither the CPython wrapper (argument unboxing, about a sixth of a small
-#: kernel's compile time) nor the C-callable wrapper.
+#: Options for private kernels (``_name``) only ever called from other kernels:
+#: Numba then builds neither the CPython wrapper (argument unboxing, about a
+#: sixth of a small kernel's compile time) nor the C-callable wrapper.  Such a
+#: kernel cannot be called from Python (it would crash), so public names keep
+#: their wrappers.
 INTERNAL = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
 
 
@@ -66,6 +69,9 @@ class KernelSignature:
         """The entry point of ``dispatcher`` compiled for this signature (compiled once)."""
         addr = self._addresses.get(dispatcher)
         if addr is None:
+            if not hasattr(dispatcher, "compile"):
+                raise RuntimeError(f"texgl: the {self.name} kernel is not compiled: texgl needs "
+                                   "Numba's JIT (is NUMBA_DISABLE_JIT set?)")
             dispatcher.compile(self.signature.args)
             addr = _get_jit_address(dispatcher, self.signature)
             if addr <= 0:

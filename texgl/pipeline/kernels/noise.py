@@ -192,7 +192,7 @@ def _cell(x):
     return int(f - 256.0 * math.floor(f / 256.0)) & 255
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def noise3(x, y, z, perm):
     """Perlin's improved noise at (x, y, z) with hash table ``perm`` (512,); in [-1, 1]."""
     X = _cell(x)
@@ -233,13 +233,13 @@ def smoothstep(e0, e1, x):
     return t * t * (3.0 - 2.0 * t)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def octave_weight(cells):
     """Amplitude kept of a noise octave whose filter spans ``cells`` lattice cells."""
     return 1.0 - smoothstep(FADE_START, FADE_END, cells)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def filtered_noise3(x, y, z, w, perm):
     """noise3 faded by the band limit for a filter ``w`` lattice cells wide."""
     if w <= 0.0:
@@ -250,7 +250,7 @@ def filtered_noise3(x, y, z, w, perm):
     return k * noise3(x, y, z, perm)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def fbm3(x, y, z, w, perm, octaves, lacunarity, gain):
     """Fractional Brownian motion: sum_i gain^i noise(lacunarity^i p), band limited by ``w``."""
     total = 0.0
@@ -266,7 +266,7 @@ def fbm3(x, y, z, w, perm, octaves, lacunarity, gain):
     return total
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def turbulence3(x, y, z, w, perm, octaves, lacunarity, gain):
     """Perlin's turbulence: sum_i gain^i |noise(lacunarity^i p)|, band limited by ``w``.
 
@@ -302,7 +302,7 @@ def _floor_wave_integral(u):
     return h + max(0.0, u - 2.0 * h - 1.0)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def floor_wave(u, w):
     """floor(u) mod 2 box filtered over width ``w`` (exact value when w == 0)."""
     if w <= 0.0:
@@ -320,7 +320,7 @@ def _trunc_wave_integral(u):
     return -_floor_wave_integral(-u)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def trunc_wave(u, w):
     """int(u) mod 2 (Python's int and %) box filtered over width ``w``."""
     if w <= 0.0:
@@ -346,7 +346,7 @@ _OFF_Y = (31.416, 17.329, 5.871)
 _OFF_Z = (11.732, 43.117, 27.183)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def wood3(x, y, z, wx, wy, wz, perm, params):
     """Rings about the line x = y = 0.5: int(frequency r) mod 2, r perturbed by turbulence."""
     f = params[P_FREQUENCY]
@@ -368,7 +368,7 @@ def wood3(x, y, z, wx, wy, wz, perm, params):
     return trunc_wave(f * r, f * wr)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def block3(x, y, z, wx, wy, wz, perm, params):
     """(int(f x) + int(f y) + int(f z)) mod 2, the coordinates perturbed by turbulence."""
     f = params[P_FREQUENCY]
@@ -395,7 +395,7 @@ def block3(x, y, z, wx, wy, wz, perm, params):
     return 0.5 * (1.0 - sx * sy * sz)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def marble3(x, y, z, wx, wy, wz, perm, params):
     """0.5 + 0.5 sin(2 pi (frequency x + amount turbulence)): veined stripes across x."""
     f = params[P_FREQUENCY]
@@ -412,7 +412,7 @@ def marble3(x, y, z, wx, wy, wz, perm, params):
     return 0.5 + 0.5 * v
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def checker3(x, y, z, wx, wy, wz, params):
     """(floor(f x) + floor(f y) + floor(f z)) mod 2: a regular 3D checkerboard."""
     f = params[P_FREQUENCY]
@@ -464,7 +464,7 @@ def evaluate_array(kind, x, y, z, wx, wy, wz, perm, params, out):
         out[i] = evaluate(kind, x[i], y[i], z[i], wx[i], wy[i], wz[i], perm, params)
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def noise_array(x, y, z, perm, out):
     """``out[i] = noise3(x[i], y[i], z[i], perm)`` (the unfiltered reference noise)."""
     for i in range(x.shape[0]):

@@ -56,7 +56,7 @@ N_VIEW_PLANES = 6
 # Assembly (pipeline/primitive.py)
 # --------------------------------------------------------------------------
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def triangle_count(mode, n):
     if mode == P_TRIANGLES:
         return n // 3
@@ -181,7 +181,7 @@ def assemble_lines(modes, starts):
 # Flat shading, clipping, viewport
 # --------------------------------------------------------------------------
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True)
 def provoke(clip, attrs, prims, ncols):
     """Flat shading (spec 2.14.7): every corner gets its own vertex carrying the
     provoking (last) vertex's colour columns ``ncols`` (so clipping cannot lose them)."""
@@ -427,7 +427,7 @@ _clip_triangles = CLIP_TRIANGLES.call
 _clip_lines = CLIP_LINES.call
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
                    clipper):
     """Triangles of a batch to window-space runs (see the module docstring).
@@ -570,7 +570,7 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     return win, out_attrs, out_tris, out_lines, out_pts, runs
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper):
     """Lines of a batch to a window-space run (as triangle_stage; ``clipper``: :func:`clip_lines`)."""
     lines = assemble_lines(modes, starts)
@@ -584,7 +584,7 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def point_stage(starts, clip, attrs, planes, vp, depth_range):
     """Points of a batch: a point survives only if its vertex is inside (spec 2.12)."""
     n = starts[-1]

@@ -132,7 +132,7 @@ def _tri_edges(x0, y0, x1, y1, x2, y2, hs):
             top_sx, top_dxdy, maj_sx2, maj_dxdy)
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def tri_setup(x0, y0, x1, y1, x2, y2, hs, geom):
     """Store triangle (window x, y, y up) edge walks in ``geom``; False if it covers nothing."""
     for v in (x0, y0, x1, y1, x2, y2):
@@ -157,7 +157,7 @@ def tri_setup(x0, y0, x1, y1, x2, y2, hs, geom):
     return True
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def tri_cover(g, hs, bx0, by0, bx1, by1, cover, n):
     """Append the pixels of the triangle walked by ``g`` inside [bx0, bx1) x [by0, by1)
     to ``cover`` (x row 0, y row 1) from entry ``n``; returns the new count."""
@@ -195,7 +195,7 @@ def tri_cover(g, hs, bx0, by0, bx1, by1, cover, n):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def line_setup(xa, ya, za, wa, xb, yb, zb, wb, hs, geom):
     """Store a width-1 line's integer end points (softpipe's frame) in ``geom``."""
     for v in (xa, ya, za, wa, xb, yb, zb, wb):
@@ -227,7 +227,7 @@ def line_setup(xa, ya, za, wa, xb, yb, zb, wb, hs, geom):
     return True
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def line_cover(g, hs, bx0, by0, bx1, by1, cover, n):
     """Append the Bresenham pixels of line ``g`` inside the bounds.
 
@@ -287,7 +287,7 @@ def line_cover(g, hs, bx0, by0, bx1, by1, cover, n):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def point_setup(x, y, z, w, size, hs, geom):
     """Store a point's covered rectangle (softpipe's frame) in ``geom``."""
     for v in (x, y, z, w):
@@ -319,7 +319,7 @@ def point_setup(x, y, z, w, size, hs, geom):
     return True
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def point_cover(g, hs, bx0, by0, bx1, by1, cover, n):
     """Append the pixels of point rectangle ``g`` inside the bounds."""
     xa = max(np.int64(g[0]), np.int64(bx0))

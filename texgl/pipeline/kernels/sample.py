@@ -203,7 +203,7 @@ def _wn_mirrored_repeat(s, size):
     return _ifloor(u * fsize)
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def wrap_nearest(s, size, mode):
     """Texel index for NEAREST (softpipe wrap_nearest_*); -1/size = border."""
     if mode == REPEAT:
@@ -285,7 +285,7 @@ def _wl_mirrored_repeat(s, size):
     return i0, i1, w
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def wrap_linear(s, size, mode):
     """(i0, i1, weight) for LINEAR (softpipe wrap_linear_*)."""
     if mode == REPEAT:
@@ -299,7 +299,7 @@ def wrap_linear(s, size, mode):
     return _wl_mirrored_repeat(s, size)
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def wrap_nearest_axis(mode, coord, n, size, uniform, out):
     """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n; ``uniform``:
     every size[i] is size[0] (one level), which lets the loops vectorize."""
@@ -343,7 +343,7 @@ def wrap_nearest_axis(mode, coord, n, size, uniform, out):
             out[i] = _wn_mirrored_repeat(coord[i], size[i])
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
     """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n;
     ``uniform`` as in :func:`wrap_nearest_axis`."""
@@ -392,7 +392,7 @@ def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
             i0[i], i1[i], weight[i] = _wl_mirrored_repeat(coord[i], size[i])
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def cube_face(rx, ry, rz):
     """(face, s, t) for a direction (softpipe convert_cube; spec 3.8.6).
 
@@ -467,7 +467,7 @@ def _code8(word, c):
     return np.float32((word >> np.uint32(8 * c)) & np.uint32(0xFF)) / _F255
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def fetch_texel(blob, fblob, k, c, border):
     """Channel ``c`` of texel ``k`` (from the data start), or of the border when k < 0."""
     if k < 0:
@@ -613,7 +613,7 @@ SAMPLE_LEVELS = KernelSignature("texture filtering", types.none(
 _levels = SAMPLE_LEVELS.call
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
                   n, s, t, r, lvl, taps, wgt, vals, out, o):
     """Filter fragments 0..n-1 each at its own level (NEAREST or LINEAR).
@@ -805,7 +805,7 @@ SI_TAPS = 6        # sample_levels' TAP_ROWS rows: tap indices and texel coordin
 SI_ROWS = SI_TAPS + TAP_ROWS
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def aniso_pass(blob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias, fmax_aniso, m, s, t,
                dv, out):
     """:func:`_aniso_one` for fragments 0..m-1 (called through its address: a

@@ -372,7 +372,7 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
         colorf[py, px, 3] = o3
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
     """Blend the alive fragments' colours (clamped) with the float shadow
     (spec 4.1.8, softpipe's float tile), under the colour mask (4.2.2)."""
@@ -838,7 +838,7 @@ def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
     return m, f
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
     """Run tile ``t``'s bin in order: clears and primitives.
 

@@ -290,7 +290,7 @@ def light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambie
         dst[i, 7] = _F1
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def texgen_normal(n0, n1, n2, nm3, flags, rescale64):
     """Eye normal as texgen sees it (Mesa get_transformed_normal), float64:
     n M3^-1, normalised with GL_NORMALIZE, else rescaled with GL_RESCALE_NORMAL."""
@@ -310,7 +310,7 @@ def texgen_normal(n0, n1, n2, nm3, flags, rescale64):
     return o0, o1, o2
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def reflect(e0, e1, e2, nx, ny, nz):
     """r = u - 2 (n . u) n with u = normalize(eye xyz) (spec 2.11.4, eq. 2.7)."""
     ln = np.sqrt((e0 * e0 + e2 * e2) + e1 * e1)
@@ -321,7 +321,7 @@ def reflect(e0, e1, e2, nx, ny, nz):
     return u0 - 2.0 * nu * nx, u1 - 2.0 * nu * ny, u2 - 2.0 * nu * nz
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def sphere_coords(rx, ry, rz):
     """SPHERE_MAP (s, t) of a reflection vector (spec 2.11.4, eq. 2.8):
     m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), s = rx/m + 1/2, t = ry/m + 1/2."""
@@ -396,7 +396,7 @@ def texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_ma
             out[i, base + j] = np.float32(_mv(m4, t[0], t[1], t[2], t[3], j))
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def light_pass(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags, attrs,
                back):
     """Light every vertex (spec 2.14): colours into ``attrs`` (and ``back``, two-sided)."""
@@ -414,7 +414,7 @@ LIGHT_PASS = KernelSignature.parse("lighting", (
 _light_pass = LIGHT_PASS.call
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, error_model="numpy")
 def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
                  model_ambient, flags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
                  lighter):
