@@ -89,6 +89,12 @@ def _address_cast(fty):
             return None
 
         def codegen(context, builder, signature, args):
+            # An entry point not filled in yet (0) raises instead of calling
+            # through Numba's fallback, which would wait for the GIL forever in
+            # a nogil kernel.
+            with cgutils.if_unlikely(builder, cgutils.is_null(builder, args[0])):
+                context.call_conv.return_user_exc(
+                    builder, RuntimeError, ("texgl: a kernel was called before it was linked",))
             fn = cgutils.create_struct_proxy(fty)(context, builder)
             voidptr = context.get_value_type(types.voidptr)
             fn.c_addr = ir.Constant(voidptr, None)
