@@ -268,10 +268,7 @@ class Scene:
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, fb.config)
         tex = self._texture_list()
         shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
-        rows = self.state_i[:self.n_states]
-        link = _links(bool(self.blobs), bool((rows[:, L.S_BLEND_ON] != 0).any()),
-                      bool((rows[:, L.S_UNIT0 + L.U_ANISO:L.S_UNIT0 + L.MAX_UNITS * L.U_STRIDE:
-                                 L.U_STRIDE] != 0).any()))
+        link = _links(self)
         futures = []
         try:
             if serial:
@@ -292,7 +289,6 @@ class Scene:
 
 _POOL = None
 _LINKS = np.zeros(N_LINKS, np.int64)
-_LINKED = set()
 
 
 def _pool() -> ThreadPoolExecutor:
@@ -313,19 +309,37 @@ def _forget_pool() -> None:
 os.register_at_fork(after_in_child=_forget_pool)
 
 
-def _links(texturing: bool, blending: bool, anisotropy: bool) -> np.ndarray:
+def _texturing(scene) -> bool:
+    return bool(scene.blobs)
+
+
+def _blending(scene) -> bool:
+    return bool((scene.state_i[:scene.n_states, L.S_BLEND_ON] != 0).any())
+
+
+def _anisotropy(scene) -> bool:
+    aniso = scene.state_i[:scene.n_states, L.S_UNIT0 + L.U_ANISO::L.U_STRIDE]
+    return bool((aniso != 0).any())
+
+
+#: What the shaders may call, when a frame needs it, and what compiles it.
+_OPTIONAL_LINKS = [(_texturing, link_texturing), (_blending, link_blending),
+                   (_anisotropy, link_anisotropy)]
+
+
+def _links(scene) -> np.ndarray:
     """The entry points the shaders call, each compiled (once) when a frame first
     needs it: texture sampling when it textures, blending when it blends,
-    anisotropic filtering when a unit filters anisotropically."""
-    if texturing and "texturing" not in _LINKED:
-        link_texturing(_LINKS)
-        _LINKED.add("texturing")
-    if blending and "blending" not in _LINKED:
-        link_blending(_LINKS)
-        _LINKED.add("blending")
-    if anisotropy and "anisotropy" not in _LINKED:
-        link_anisotropy(_LINKS)
-        _LINKED.add("anisotropy")
+    anisotropic filtering when a unit filters anisotropically.  Once all are
+    linked, nothing is checked."""
+    for entry in list(_OPTIONAL_LINKS):
+        needed, link = entry
+        if needed(scene):
+            link(_LINKS)
+            try:
+                _OPTIONAL_LINKS.remove(entry)
+            except ValueError:          # another thread linked it at the same time
+                pass
     return _LINKS
 
 

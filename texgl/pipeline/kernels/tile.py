@@ -303,6 +303,27 @@ def _alpha_test(si, sfl, m, col, alive):
 # Blending, colour mask, write (spec 4.1.7-4.2.2)
 # --------------------------------------------------------------------------
 
+@njit(cache=True, inline="always")
+def _mask_words(cmask):
+    """The colour mask (spec 4.2.2) as the packed word's written bits, the bits kept,
+    and one flag per channel."""
+    wmask = np.uint32(0)
+    for k in range(4):
+        if (cmask >> k) & 1:
+            wmask |= np.uint32(0xFF) << np.uint32(8 * k)
+    return wmask, ~wmask, (cmask & 1) != 0, (cmask & 2) != 0, (cmask & 4) != 0, (cmask & 8) != 0
+
+
+@njit(cache=True, inline="always")
+def _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3):
+    """Write one pixel's colour (masked channels already hold dst) to the buffer and shadow."""
+    color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
+    colorf[py, px, 0] = o0
+    colorf[py, px, 1] = o1
+    colorf[py, px, 2] = o2
+    colorf[py, px, 3] = o3
+
+
 @njit(cache=True, error_model="numpy", **INTERNAL)
 def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, links):
     """Write the alive fragments' colours (clamped) into the colour buffer and its
@@ -336,15 +357,7 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
                 colorf[py, px, 2] = col[2, i]
                 colorf[py, px, 3] = col[3, i]
         return
-    wmask = np.uint32(0)
-    for k in range(4):
-        if (cmask >> k) & 1:
-            wmask |= np.uint32(0xFF) << np.uint32(8 * k)
-    keep = ~wmask
-    m0 = (cmask & 1) != 0
-    m1 = (cmask & 2) != 0
-    m2 = (cmask & 4) != 0
-    m3 = (cmask & 8) != 0
+    wmask, keep, m0, m1, m2, m3 = _mask_words(cmask)
     for i in range(m):
         if alive[i] == 0:
             continue
@@ -365,11 +378,7 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
             o2 = colorf[py, px, 2]
         if not m3:
             o3 = colorf[py, px, 3]
-        color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
-        colorf[py, px, 0] = o0
-        colorf[py, px, 1] = o1
-        colorf[py, px, 2] = o2
-        colorf[py, px, 3] = o3
+        _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3)
 
 
 @njit(cache=True, error_model="numpy")
@@ -377,15 +386,7 @@ def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
     """Blend the alive fragments' colours (clamped) with the float shadow
     (spec 4.1.8, softpipe's float tile), under the colour mask (4.2.2)."""
     cmask = si[S_COLOR_MASK]
-    wmask = np.uint32(0)
-    for k in range(4):
-        if (cmask >> k) & 1:
-            wmask |= np.uint32(0xFF) << np.uint32(8 * k)
-    keep = ~wmask
-    m0 = (cmask & 1) != 0
-    m1 = (cmask & 2) != 0
-    m2 = (cmask & 4) != 0
-    m3 = (cmask & 8) != 0
+    wmask, keep, m0, m1, m2, m3 = _mask_words(cmask)
     cr = sfl[F_BLEND_COLOR]
     cg = sfl[F_BLEND_COLOR + 1]
     cb = sfl[F_BLEND_COLOR + 2]
@@ -429,11 +430,7 @@ def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
             o2 = d2
         if not m3:
             o3 = d3
-        color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
-        colorf[py, px, 0] = o0
-        colorf[py, px, 1] = o1
-        colorf[py, px, 2] = o2
-        colorf[py, px, 3] = o3
+        _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3)
 
 
 # --------------------------------------------------------------------------
