@@ -38,7 +38,7 @@ import numpy as np
 from . import GL as _gl
 from .context import Context
 
-__all__ = ["Renderer", "Texture", "choices"]
+__all__ = ["Renderer", "Texture", "ProceduralTexture", "choices"]
 
 
 def _table(prefix_pairs):
@@ -150,9 +150,12 @@ class Texture:
         self.width, self.height, self.format = width, height, format
         self.mipmapped = False
 
+    #: The GL target the texture is bound to.
+    _target = _gl.GL_TEXTURE_2D
+
     def _bind(self):
         self.renderer.context.make_current()
-        _gl.glBindTexture(_gl.GL_TEXTURE_2D, self.name)
+        _gl.glBindTexture(self._target, self.name)
 
     def set_wrap(self, s: str = "repeat", t: str | None = None) -> "Texture":
         """Wrap modes for s and t ('repeat', 'clamp', 'clamp_to_edge', 'clamp_to_border',
@@ -160,8 +163,8 @@ class Texture:
         ws = _pick("wrap", s, "Texture.set_wrap", "s")
         wt = _pick("wrap", s if t is None else t, "Texture.set_wrap", "t")
         self._bind()
-        _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_WRAP_S, ws)
-        _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_WRAP_T, wt)
+        _gl.glTexParameteri(self._target, _gl.GL_TEXTURE_WRAP_S, ws)
+        _gl.glTexParameteri(self._target, _gl.GL_TEXTURE_WRAP_T, wt)
         return self
 
     def set_filter(self, min: str = "linear", mag: str | None = None, *,
@@ -191,14 +194,14 @@ class Texture:
                                  "or use 'nearest' or 'linear'")
             self.generate_mipmaps()
         self._bind()
-        _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_MIN_FILTER, mn)
-        _gl.glTexParameteri(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_MAG_FILTER, mg)
+        _gl.glTexParameteri(self._target, _gl.GL_TEXTURE_MIN_FILTER, mn)
+        _gl.glTexParameteri(self._target, _gl.GL_TEXTURE_MAG_FILTER, mg)
         return self
 
     def generate_mipmaps(self) -> "Texture":
         """Build every mipmap level from level 0 (``glGenerateMipmap``, softpipe's filter)."""
         self._bind()
-        _gl.glGenerateMipmap(_gl.GL_TEXTURE_2D)
+        _gl.glGenerateMipmap(self._target)
         self.mipmapped = True
         return self
 
@@ -206,7 +209,7 @@ class Texture:
         """The border colour (4 floats in [0, 1]) used by 'clamp' and 'clamp_to_border'."""
         color = _vec4(rgba, "Texture.set_border_color", "rgba")
         self._bind()
-        _gl.glTexParameterfv(_gl.GL_TEXTURE_2D, _gl.GL_TEXTURE_BORDER_COLOR, color)
+        _gl.glTexParameterfv(self._target, _gl.GL_TEXTURE_BORDER_COLOR, color)
         return self
 
     @property
@@ -215,10 +218,10 @@ class Texture:
         self._bind()
         out = []
         for level in range(32):
-            w = int(_gl.glGetTexLevelParameteriv(_gl.GL_TEXTURE_2D, level, _gl.GL_TEXTURE_WIDTH))
+            w = int(_gl.glGetTexLevelParameteriv(self._target, level, _gl.GL_TEXTURE_WIDTH))
             if w == 0:
                 break
-            h = int(_gl.glGetTexLevelParameteriv(_gl.GL_TEXTURE_2D, level, _gl.GL_TEXTURE_HEIGHT))
+            h = int(_gl.glGetTexLevelParameteriv(self._target, level, _gl.GL_TEXTURE_HEIGHT))
             out.append((w, h))
         return out
 
@@ -235,6 +238,62 @@ class Texture:
 
     def __repr__(self):
         return f"<texgl.api.Texture {self.name}: {self.width}x{self.height} {self.format}>"
+
+
+_PROCEDURAL_TARGETS = {1: _gl.GL_TEXTURE_1D, 2: _gl.GL_TEXTURE_2D, 3: _gl.GL_TEXTURE_3D}
+
+
+class ProceduralTexture(Texture):
+    """A texture whose texels a procedural function computes per fragment (texgl extension).
+
+    Made by :meth:`Renderer.procedural_texture`; drawn like any :class:`Texture`.
+    It has no images: ``generate_mipmaps`` and the level queries do not apply.
+
+    Attributes
+    ----------
+    pattern : str
+        The texgl.procedural pattern ('wood', 'marble', ...).
+    dims : int
+        1, 2 or 3: the function is evaluated at s, (s, t) or (s, t, r).
+    antialias : bool
+        Band limited by each pixel's footprint (a mipmap min filter), or the
+        exact function at the pixel centre.
+    """
+
+    def __init__(self, renderer, name, pattern, dims, format, antialias):
+        super().__init__(renderer, name, 0, 0, format)
+        self.pattern, self.dims, self.antialias = pattern, dims, antialias
+        self._target = _PROCEDURAL_TARGETS[dims]
+
+    def set_filter(self, min: str = "linear", mag: str | None = None, *,
+                   mipmaps: bool | None = None) -> "Texture":
+        """Filters as for an image texture: a mipmap ``min`` filter band limits the
+        function (``mipmaps`` does not apply: nothing is generated)."""
+        if mipmaps is not None:
+            raise ValueError("ProceduralTexture.set_filter: a procedural texture has no "
+                             "mipmaps to build; leave mipmaps out")
+        self.mipmapped = True
+        super().set_filter(min, mag)
+        self.antialias = _key(min) in _MIPMAP_FILTERS
+        return self
+
+    def generate_mipmaps(self):
+        raise TypeError("ProceduralTexture.generate_mipmaps: a procedural texture has no "
+                        "images; its filter ('linear_mipmap_linear' or 'nearest') decides "
+                        "whether it is band limited")
+
+    @property
+    def levels(self) -> list:
+        """No image levels: []."""
+        return []
+
+    @property
+    def level_nbytes(self) -> list:
+        return []
+
+    def __repr__(self):
+        return (f"<texgl.api.ProceduralTexture {self.name}: {self.pattern} {self.dims}D "
+                f"{self.format}>")
 
 
 def _vec4(v, where: str = "texgl.api", arg: str = "color") -> list[float]:
@@ -436,6 +495,89 @@ class Renderer:
             tex.set_border_color(color)
         return tex
 
+    def procedural_texture(self, pattern: str, *, colormap=None, dims: int = 3,
+                           wrap: str = "repeat", antialias: bool = True, border_color=None,
+                           **options) -> ProceduralTexture:
+        """A texture that evaluates a procedural pattern per fragment (texgl extension).
+
+        The pattern (:mod:`texgl.procedural`) is computed at each fragment's
+        texture coordinates (s, t, r) / q, after texgen and the texture matrix,
+        and enters the texture environment like a texel
+        (docs/procedural_and_bump.md).
+
+        Parameters
+        ----------
+        pattern : {'wood', 'block', 'marble', 'checker', 'noise', 'fbm', 'turbulence'}
+        colormap : str or stops, optional
+            A name of :data:`texgl.procedural.COLORMAPS` ('wood', 'marble',
+            'block', 'gray') or stops as :func:`texgl.procedural.colormap`
+            takes them; its channels (1..4) give the base format.  Default:
+            the value as a luminance.
+        dims : {1, 2, 3}
+            Evaluate at s, (s, t) or (s, t, r); draw with that many texture
+            coordinates.
+        wrap : str
+            Wrap mode of every axis, as for image textures: 'repeat' takes
+            the fraction of each coordinate, 'clamp_to_edge' clamps it to [0, 1].
+        antialias : bool
+            Band limit the pattern by each pixel's footprint (the derivatives
+            the LOD uses): noise octaves above the pixel frequency are dropped
+            and edges box filtered.  False evaluates the exact pattern at the
+            pixel centre (it aliases when minified).
+        border_color : sequence of 4 floats, optional
+            Colour outside [0, 1] under 'clamp_to_border'.
+        **options
+            The pattern's options (``frequency=``, ``noise=``, ``seed=``,
+            ``octaves=``, ...; :func:`texgl.procedural.pattern_options`).
+
+        Examples
+        --------
+        >>> r = Renderer(32, 32)
+        >>> wood = r.procedural_texture("wood", colormap="wood", frequency=8, noise=0.2)
+        >>> r.draw("quads", [[-1, -1], [1, -1], [1, 1], [-1, 1]],
+        ...        texcoords=[[0, 0, 0.5], [1, 0, 0.5], [1, 1, 0.5], [0, 1, 0.5]],
+        ...        texture=wood, env="replace")
+        """
+        from .gl import procedural as glp
+        from .procedural import PATTERNS, colormap_stops, pattern_spec
+        where = "Renderer.procedural_texture"
+        if not isinstance(pattern, str) or _key(pattern) not in PATTERNS:
+            raise ValueError(f"{where}: pattern must be one of {', '.join(sorted(PATTERNS))}; "
+                             f"got {pattern!r}")
+        pattern = _key(pattern)
+        pattern_spec(pattern, where, **options)          # TypeError/ValueError naming the option
+        seed = options.get("seed", 0)
+        if not 0 <= seed <= 2**31 - 1:
+            raise ValueError(f"{where}: seed must be in 0..2**31 - 1 for a texture, got {seed}")
+        if isinstance(dims, bool) or dims not in _PROCEDURAL_TARGETS:
+            raise ValueError(f"{where}: dims must be 1, 2 or 3, got {dims!r}")
+        if antialias not in (True, False):
+            raise TypeError(f"{where}: antialias must be True or False, got {antialias!r}")
+        wmode = _pick("wrap", wrap, where, "wrap")
+        stops = None if colormap is None else colormap_stops(colormap, where)
+        if stops is not None and (np.any(stops[1] < 0) or np.any(stops[1] > 1)):
+            raise ValueError(f"{where}: colormap colours must be in [0, 1]")
+        color = None if border_color is None else _vec4(border_color, where, "border_color")
+        fmt = _BY_COMPONENTS[1 if stops is None else stops[1].shape[1]]
+        target = _PROCEDURAL_TARGETS[dims]
+        pnames = {name: pname for pname, (name, _, _) in glp.OPTIONS.items()}
+        self._use()
+        name = int(_gl.glGenTextures(1))
+        _gl.glBindTexture(target, name)
+        _gl.glTexParameteri(target, _gl.GL_TEXTURE_PROCEDURAL_TEXGL,
+                            {v: k for k, v in glp.PATTERN_ENUMS.items()}[pattern])
+        for option, value in options.items():
+            _gl.glTexParameterf(target, pnames[option], float(value))
+        if stops is not None:
+            _gl.glProceduralColormapTEXGL(target, stops[0], stops[1])
+        for pname in (_gl.GL_TEXTURE_WRAP_S, _gl.GL_TEXTURE_WRAP_T, _gl.GL_TEXTURE_WRAP_R):
+            _gl.glTexParameteri(target, pname, wmode)
+        if color is not None:
+            _gl.glTexParameterfv(target, _gl.GL_TEXTURE_BORDER_COLOR, color)
+        tex = ProceduralTexture(self, name, pattern, dims, fmt, antialias)
+        tex.set_filter("linear_mipmap_linear" if antialias else "nearest", "linear")
+        return tex
+
     def draw(self, primitive: str, vertices, *, colors=None, texcoords=None, indices=None,
              texture: Texture | None = None, env: str = "modulate", env_color=None) -> None:
         """Draw ``vertices`` (n, 2..4) as ``primitive`` ('triangles', 'quads', ...).
@@ -497,11 +639,11 @@ class Renderer:
             setup()
             _gl.glEnableClientState(cap)
         if texture is not None:
-            _gl.glBindTexture(_gl.GL_TEXTURE_2D, texture.name)
+            _gl.glBindTexture(texture._target, texture.name)
             _gl.glTexEnvi(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_MODE, envmode)
             if ec is not None:
                 _gl.glTexEnvfv(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_COLOR, ec)
-            _gl.glEnable(_gl.GL_TEXTURE_2D)
+            _gl.glEnable(texture._target)
         try:
             if idx is None:
                 _gl.glDrawArrays(mode, 0, n)
@@ -511,7 +653,7 @@ class Renderer:
             for cap, _ in arrays:
                 _gl.glDisableClientState(cap)
             if texture is not None:
-                _gl.glDisable(_gl.GL_TEXTURE_2D)
+                _gl.glDisable(texture._target)
 
     def image(self) -> np.ndarray:
         """The framebuffer as an (h, w, 4) uint8 array, top row first."""

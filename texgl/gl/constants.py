@@ -22,6 +22,27 @@ class GLenum(int):
         return (GLenum, (self.name, int(self)))
 
 
-CONSTANTS = {name: GLenum(name, value) for name, value in VALUES.items()}
+#: texgl's own extension, GL_TEXGL_procedural_texture (texgl/gl/procedural.py,
+#: docs/procedural_and_bump.md), in a range no registered GL enum uses.
+TEXGL_VALUES = {
+    "GL_TEXTURE_PROCEDURAL_TEXGL": 0x7FF00,
+    "GL_PROCEDURAL_NOISE_TEXGL": 0x7FF01,
+    "GL_PROCEDURAL_FBM_TEXGL": 0x7FF02,
+    "GL_PROCEDURAL_TURBULENCE_TEXGL": 0x7FF03,
+    "GL_PROCEDURAL_WOOD_TEXGL": 0x7FF04,
+    "GL_PROCEDURAL_BLOCK_TEXGL": 0x7FF05,
+    "GL_PROCEDURAL_MARBLE_TEXGL": 0x7FF06,
+    "GL_PROCEDURAL_CHECKER_TEXGL": 0x7FF07,
+    "GL_PROCEDURAL_FREQUENCY_TEXGL": 0x7FF10,
+    "GL_PROCEDURAL_NOISE_AMOUNT_TEXGL": 0x7FF11,
+    "GL_PROCEDURAL_SCALE_TEXGL": 0x7FF12,
+    "GL_PROCEDURAL_OCTAVES_TEXGL": 0x7FF13,
+    "GL_PROCEDURAL_LACUNARITY_TEXGL": 0x7FF14,
+    "GL_PROCEDURAL_GAIN_TEXGL": 0x7FF15,
+    "GL_PROCEDURAL_SEED_TEXGL": 0x7FF16,
+    "GL_PROCEDURAL_COLORMAP_STOPS_TEXGL": 0x7FF17,
+}
+
+CONSTANTS = {name: GLenum(name, value) for name, value in {**VALUES, **TEXGL_VALUES}.items()}
 globals().update(CONSTANTS)
 __all__ = sorted(CONSTANTS)

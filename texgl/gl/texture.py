@@ -42,6 +42,7 @@ from . import _check as V
 from . import _context as C
 from ._arrays import pad_params
 from . import constants as K
+from . import procedural
 from ._arrays import as_floats, as_names, pixel_bytes
 from ._get_registry import getters
 from .pixels import (
@@ -860,6 +861,8 @@ def _tex_parameter(op, target, pname, values, from_ints: bool):
         # Stored clamped: Mesa returns the clamped colour for normalized textures.
         obj.set_param("border_color", tuple(_clamp01(v) for v in vals))
         return
+    if p in procedural.PNAMES:
+        return procedural.tex_parameter(op, args, obj, t, p, values[0])
     entry = _TEX_PARAMS.get(p)
     if entry is None:
         return C.invalid_enum(op, *args, hint="bad pname")
@@ -913,6 +916,8 @@ def _param_value(obj: TextureObject, p: int):
         return obj.border_color, "color"
     if p == int(K.GL_TEXTURE_RESIDENT):
         return 1, "int"
+    if p in procedural.PNAMES:
+        return procedural.param_value(obj, p)
     entry = _TEX_PARAMS.get(p)
     if entry is None:
         return None, None

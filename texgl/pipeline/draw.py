@@ -25,6 +25,7 @@ from .kernels import layout as L
 from .kernels import primitives as PR
 from .kernels import vertex as VX
 from .linalg import safe_inverse
+from .procedural_texture import ProceduralImages
 from .modes import Face, PolygonMode, ShadeModel, TextureTarget, Winding
 from .scene import BackendState
 from .vertex import VertexRecord
@@ -321,6 +322,12 @@ def backend_state(params: DrawParams, fb) -> BackendState:
         ints[ub + L.U_WRAP_R] = ip[texture_sample.K.IP_WRAP_R]
         ints[ub + L.U_ANISO] = ip[texture_sample.K.IP_ANISO]
         ints[ub + L.U_SINGLE] = ip[texture_sample.K.IP_SINGLE]
+        if isinstance(u.images, ProceduralImages):
+            # Band limited by the quad's derivatives under a mipmap filter, else
+            # evaluated at the point (kernels/procedural.py).
+            ints[ub + L.U_PROCEDURAL] = 1
+            ints[ub + L.U_ANISO] = 0
+            ints[ub + L.U_SINGLE] = 0 if u.sampler.min_filter in texture_sample.MIPMAP_FILTERS else 1
         ints[ub + L.U_COLUMN] = VaryingLayout.texcoord(i).start
         c = u.combine
         ints[ub + L.U_RGB_FUNC] = int(c.rgb_func)

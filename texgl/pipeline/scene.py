@@ -40,7 +40,7 @@ from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
 from .kernels.tile import (N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
-                          link_blending, link_texturing)
+                           link_blending, link_procedural, link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -322,9 +322,14 @@ def _anisotropy(scene) -> bool:
     return bool((aniso != 0).any())
 
 
+def _procedural(scene) -> bool:
+    proc = scene.state_i[:scene.n_states, L.S_UNIT0 + L.U_PROCEDURAL::L.U_STRIDE]
+    return bool((proc != 0).any())
+
+
 #: What the shaders may call, when a frame needs it, and what compiles it.
 _OPTIONAL_LINKS = [(_texturing, link_texturing), (_blending, link_blending),
-                   (_anisotropy, link_anisotropy)]
+                   (_anisotropy, link_anisotropy), (_procedural, link_procedural)]
 
 
 def _links(scene) -> np.ndarray:

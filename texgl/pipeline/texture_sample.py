@@ -40,7 +40,7 @@ from texgl.pipeline.kernels import sample as K
 
 MAX_TEXTURE_LOD_BIAS = 16.0
 
-_MIPMAP_FILTERS = (
+MIPMAP_FILTERS = (
     Filter.NEAREST_MIPMAP_NEAREST,
     Filter.LINEAR_MIPMAP_NEAREST,
     Filter.NEAREST_MIPMAP_LINEAR,
@@ -337,7 +337,7 @@ def pack_levels(target: TextureTarget, faces: list, bits=None) -> MipmapImages:
 def _plan(params: SamplerParams, nlevels: int):
     """The sampler's kernel parameters (K.IP_*), chosen once per state."""
     min_img = image_filter(params.min_filter)
-    mipmapped = params.min_filter in _MIPMAP_FILTERS
+    mipmapped = params.min_filter in MIPMAP_FILTERS
     aniso = (
         params.max_anisotropy > 1.0
         and params.min_filter in (Filter.NEAREST_MIPMAP_LINEAR, Filter.LINEAR_MIPMAP_LINEAR)

@@ -10,9 +10,10 @@ above the filter's frequency are dropped, and ring and block edges are box
 filtered over the width.
 
 The images :func:`solid_texture` bakes are ordinary texel arrays for
-glTexImage3D / glTexImage2D on texgl or any GL.  Evaluating the functions
-per fragment inside texgl's pipeline is not built yet (see
-docs/procedural_and_bump.md).
+glTexImage3D / glTexImage2D on texgl or any GL.  texgl can also evaluate
+them per fragment, band limited by each pixel's footprint: a texture unit
+bound to a procedural texture (``api.Renderer.procedural_texture`` or the
+GL_TEXGL_procedural_texture extension, docs/procedural_and_bump.md).
 
 Examples
 --------
@@ -26,10 +27,11 @@ Examples
 ((32, 32, 32, 3), dtype('uint8'))
 """
 
-from ._functions import (PATTERNS, block, checker, evaluate, fbm, marble, noise, permutation,
-                         turbulence, wood)
-from ._solid import COLORMAPS, colormap, solid_mipmaps, solid_texture, texel_centres
+from ._functions import (PATTERNS, block, checker, evaluate, fbm, marble, noise,
+                         pattern_options, pattern_spec, permutation, turbulence, wood)
+from ._solid import (COLORMAPS, colormap, colormap_stops, solid_mipmaps, solid_texture,
+                     texel_centres)
 
 __all__ = ["noise", "fbm", "turbulence", "wood", "block", "marble", "checker", "evaluate",
-           "permutation", "PATTERNS", "COLORMAPS", "colormap", "solid_texture", "solid_mipmaps",
-           "texel_centres"]
+           "permutation", "PATTERNS", "pattern_options", "pattern_spec", "COLORMAPS",
+           "colormap", "colormap_stops", "solid_texture", "solid_mipmaps", "texel_centres"]

@@ -7,6 +7,7 @@ function and argument); the Numba kernels in
 
 from __future__ import annotations
 
+import inspect
 import numbers
 from functools import lru_cache
 
@@ -15,7 +16,7 @@ import numpy as np
 from ..pipeline.kernels import noise as _k
 
 __all__ = ["noise", "fbm", "turbulence", "wood", "block", "marble", "checker",
-           "permutation", "PATTERNS", "evaluate"]
+           "permutation", "PATTERNS", "evaluate", "pattern_options", "pattern_spec"]
 
 _MAX_OCTAVES = 32
 _UINT64_LIMIT = 1 << 64
@@ -23,34 +24,39 @@ _UINT64_LIMIT = 1 << 64
 
 # --- validation ---------------------------------------------------------------------
 
+def _where(func: str) -> str:
+    """The caller named in messages: a function of this module, or a dotted name given."""
+    return func if "." in func else f"texgl.procedural.{func}"
+
+
 def _seed(seed, func: str) -> int:
     if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, numbers.Integral):
-        raise TypeError(f"texgl.procedural.{func}: seed must be an int in [0, 2**64), got {seed!r}")
+        raise TypeError(f"{_where(func)}: seed must be an int in [0, 2**64), got {seed!r}")
     seed = int(seed)
     if not 0 <= seed < _UINT64_LIMIT:
-        raise ValueError(f"texgl.procedural.{func}: seed must be in [0, 2**64), got {seed}")
+        raise ValueError(f"{_where(func)}: seed must be in [0, 2**64), got {seed}")
     return seed
 
 
 def _real(value, name: str, func: str, lo=None, lo_open=False) -> float:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError(f"texgl.procedural.{func}: {name} must be a real number, got {value!r}")
+        raise TypeError(f"{_where(func)}: {name} must be a real number, got {value!r}")
     v = float(value)
     if not np.isfinite(v):
-        raise ValueError(f"texgl.procedural.{func}: {name} must be finite, got {v}")
+        raise ValueError(f"{_where(func)}: {name} must be finite, got {v}")
     if lo is not None and (v <= lo if lo_open else v < lo):
         rel = ">" if lo_open else ">="
-        raise ValueError(f"texgl.procedural.{func}: {name} must be {rel} {lo}, got {v}")
+        raise ValueError(f"{_where(func)}: {name} must be {rel} {lo}, got {v}")
     return v
 
 
 def _octaves(value, func: str) -> int:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"texgl.procedural.{func}: octaves must be an int in 0..{_MAX_OCTAVES}, "
+        raise TypeError(f"{_where(func)}: octaves must be an int in 0..{_MAX_OCTAVES}, "
                         f"got {value!r}")
     v = int(value)
     if not 0 <= v <= _MAX_OCTAVES:
-        raise ValueError(f"texgl.procedural.{func}: octaves must be in 0..{_MAX_OCTAVES}, got {v}")
+        raise ValueError(f"{_where(func)}: octaves must be in 0..{_MAX_OCTAVES}, got {v}")
     return v
 
 
@@ -396,3 +402,69 @@ del _f
 
 _FUNCS = {"noise": noise, "fbm": fbm, "turbulence": turbulence, "wood": wood, "block": block,
           "marble": marble, "checker": checker}
+
+
+# --- a pattern as fixed state (texture units evaluate it per fragment) ----------------
+
+_POINT_ARGS = ("x", "y", "z", "filter_width")
+
+
+def pattern_options(pattern: str) -> dict:
+    """The options of ``pattern`` and their defaults (its function's keywords).
+
+    >>> pattern_options("wood")["frequency"]
+    32.0
+    """
+    sig = inspect.signature(_FUNCS[pattern])
+    return {n: p.default for n, p in sig.parameters.items() if n not in _POINT_ARGS}
+
+
+def pattern_spec(pattern: str, where: str = "texgl.procedural.pattern_spec", *,
+                 strict: bool = True, **options):
+    """What the kernels need to evaluate ``pattern``: ``(kind, params, seed, signed)``.
+
+    Parameters
+    ----------
+    pattern : str
+        A key of :data:`PATTERNS`.
+    where : str
+        The caller named in error messages.
+    strict : bool
+        Reject options ``pattern`` does not take (TypeError naming the valid
+        ones); with False they are ignored (GL state may hold options of
+        another pattern).
+    **options
+        The pattern's keywords (:func:`pattern_options`); missing ones take
+        their defaults.  Validated as the functions validate them.
+
+    Returns
+    -------
+    kind : int
+        The kernels' pattern code.
+    params : numpy.ndarray
+        float64 (N_PARAMS,), as the functions pass them.
+    seed : int
+    signed : bool
+        True for noise and fbm (values in [-1, 1]; the rest are 0..1).
+    """
+    if not isinstance(pattern, str) or pattern not in PATTERNS:
+        raise ValueError(f"{where}: pattern must be one of {sorted(PATTERNS)}, got {pattern!r}")
+    allowed = pattern_options(pattern)
+    unknown = sorted(set(options) - set(allowed))
+    if unknown and strict:
+        raise TypeError(f"{where}: {pattern} takes no option {', '.join(unknown)}; its options "
+                        f"are {', '.join(allowed)}")
+    o = {**allowed, **{k: v for k, v in options.items() if k in allowed}}
+    seed = _seed(o.get("seed", 0), where)
+    if pattern == "noise":
+        p = _params()
+    elif pattern == "checker":
+        p = _params(frequency=_real(o["frequency"], "frequency", where, 0))
+    elif pattern in ("fbm", "turbulence"):
+        p = _params(octaves=_octaves(o["octaves"], where),
+                    lacunarity=_real(o["lacunarity"], "lacunarity", where, 0, True),
+                    gain=_real(o["gain"], "gain", where))
+    else:
+        p = _pattern_params(where, o["frequency"], o["noise"], o["scale"], o["octaves"],
+                            o["lacunarity"], o["gain"])
+    return PATTERNS[pattern], p, seed, pattern in ("noise", "fbm")

@@ -13,9 +13,10 @@ import numbers
 
 import numpy as np
 
-from ._functions import PATTERNS, evaluate
+from ._functions import PATTERNS, _where, evaluate
 
-__all__ = ["COLORMAPS", "colormap", "solid_texture", "solid_mipmaps", "texel_centres"]
+__all__ = ["COLORMAPS", "colormap", "colormap_stops", "solid_texture", "solid_mipmaps",
+           "texel_centres"]
 
 #: Named colour maps: (positions, RGB colours) stops, values in [0, 1].
 COLORMAPS = {
@@ -33,7 +34,7 @@ COLORMAPS = {
 def _stops(cmap, func: str):
     if isinstance(cmap, str):
         if cmap not in COLORMAPS:
-            raise ValueError(f"texgl.procedural.{func}: colormap must be one of "
+            raise ValueError(f"{_where(func)}: colormap must be one of "
                              f"{sorted(COLORMAPS)} or a stop list, got {cmap!r}")
         pos, cols = COLORMAPS[cmap]
         return np.asarray(pos, np.float64), np.asarray(cols, np.float64)
@@ -43,19 +44,28 @@ def _stops(cmap, func: str):
         try:
             cols = np.asarray(cmap, np.float64)
         except (TypeError, ValueError):
-            raise TypeError(f"texgl.procedural.{func}: colormap must be a name, a (k, c) array "
+            raise TypeError(f"{_where(func)}: colormap must be a name, a (k, c) array "
                             f"of colours or a (positions, colours) pair, got {cmap!r}") from None
         if cols.ndim != 2:
-            raise ValueError(f"texgl.procedural.{func}: a colormap array must be (k, c) colours, "
+            raise ValueError(f"{_where(func)}: a colormap array must be (k, c) colours, "
                              f"got shape {cols.shape}")
         pos = np.linspace(0.0, 1.0, cols.shape[0])
     if cols.ndim != 2 or not 1 <= cols.shape[1] <= 4 or cols.shape[0] < 1 or pos.shape != cols.shape[:1]:
-        raise ValueError(f"texgl.procedural.{func}: colormap needs k positions and (k, c) colours "
+        raise ValueError(f"{_where(func)}: colormap needs k positions and (k, c) colours "
                          f"with c in 1..4, got {pos.shape} and {cols.shape}")
     if not (np.all(np.isfinite(pos)) and np.all(np.isfinite(cols))) or np.any(np.diff(pos) < 0):
-        raise ValueError(f"texgl.procedural.{func}: colormap positions must be finite and "
+        raise ValueError(f"{_where(func)}: colormap positions must be finite and "
                          f"increasing, colours finite")
     return pos, cols
+
+
+def colormap_stops(cmap, where: str = "texgl.procedural.colormap_stops"):
+    """A colour map as validated stops: ``(positions (k,), colours (k, c))`` float64.
+
+    ``cmap`` takes the forms :func:`colormap` accepts; ``where`` names the
+    caller in the TypeError / ValueError a bad map raises.
+    """
+    return _stops(cmap, where)
 
 
 def colormap(values, cmap="gray") -> np.ndarray:

@@ -28,7 +28,8 @@ from ..pipeline.modes import (
 from ..pipeline.texgen import TexGenParams
 from ..pipeline.texture_env import CombineParams, lower_legacy_env
 from ..pipeline.texture_format import TexFormat
-from ..pipeline.texture_sample import SamplerParams, pack_levels
+from ..pipeline.procedural_texture import pack_procedural
+from ..pipeline.texture_sample import MIPMAP_FILTERS, SamplerParams, pack_levels
 from . import limits
 from .matrix_stack import MatrixStack
 from .versioned import Versioned, count_change
@@ -38,8 +39,6 @@ __all__ = ["TextureImage", "TextureObject", "TextureUnit", "TextureState", "Unit
 
 #: Number of faces per target.
 CUBE_FACES = 6
-MIPMAP_FILTERS = (Filter.NEAREST_MIPMAP_NEAREST, Filter.LINEAR_MIPMAP_NEAREST,
-                  Filter.NEAREST_MIPMAP_LINEAR, Filter.LINEAR_MIPMAP_LINEAR)
 
 
 class TextureImage:
@@ -124,6 +123,11 @@ class TextureObject:
         self.depth_texture_mode = BaseFormat.LUMINANCE
         self.compare_mode = False                 # False: NONE, True: COMPARE_R_TO_TEXTURE
         self.compare_func = CompareFunc.LEQUAL
+        # GL_TEXGL_procedural_texture: a pattern name of texgl.procedural (None: the
+        # images), the options set for it, and its colour map as validated stops.
+        self.procedural = None
+        self.procedural_options: dict = {}
+        self.procedural_colormap = None
         self.version = 0
         self._cache_version = -1
         self._cache = None
@@ -231,14 +235,27 @@ class TextureObject:
         """(complete, images, sampler, base format), rebuilt only after a change."""
         key = (self.version, bool(config.GL1_LAMBDA_SWITCH))
         if self._cache_version != key:
-            faces = self.complete_levels()
-            if faces is None:
+            faces = None if self.procedural is not None else self.complete_levels()
+            if self.procedural is not None:
+                images = self._procedural_images()
+                self._cache = (True, images, self.sampler_params(), images.base)
+            elif faces is None:
                 self._cache = (False, None, None, None)
             else:
                 images = pack_levels(self.target, [[img.texels for img in lv] for lv in faces])
                 self._cache = (True, images, self.sampler_params(), faces[0][0].base)
             self._cache_version = key
         return self._cache
+
+    def _procedural_images(self):
+        """The procedural function packed for the fragment kernel (complete without images)."""
+        from ..procedural import pattern_spec
+        kind, params, seed, signed = pattern_spec(self.procedural, strict=False,
+                                                  **self.procedural_options)
+        stops = self.procedural_colormap
+        return pack_procedural(self.target, kind, params, seed, signed,
+                               None if stops is None else (np.asarray(stops[0]),
+                                                           np.asarray(stops[1])))
 
     def __repr__(self):
         t = self.target.name.lower() if self.target is not None else "unbound"

@@ -80,7 +80,8 @@ U_RGB_OP = 13          # 3 CombineOperand
 U_ALPHA_OP = 16        # 3
 U_RGB_SRC = 19         # 3 CombineSource codes (TEXTURE0 + n for unit n)
 U_ALPHA_SRC = 22       # 3
-U_STRIDE = 25
+U_PROCEDURAL = 25      # 1: the unit's texture is a procedural function (blob STORAGE_PROCEDURAL)
+U_STRIDE = 26
 
 MAX_UNITS = 8
 N_STATE_I = S_UNIT0 + MAX_UNITS * U_STRIDE
@@ -134,6 +135,18 @@ TB_HEADER = 8
 STORAGE_CODES8 = 0     # packed RGBA8 codes, value = code / 255 in every channel
 STORAGE_LUT = 1        # packed RGBA codes of up to 8 bits, value from the table
 STORAGE_FLOAT = 2      # float32 RGBA, 4 words a texel (formats of more than 8 bits)
+STORAGE_PROCEDURAL = 3  # no texels: a procedural function (texgl extension), header below
+
+# Procedural blob (STORAGE_PROCEDURAL): after TB_HEADER words, at even word offsets
+# so the float64 fields are aligned.
+PB_KIND = 8            # pattern code (kernels/noise.py NOISE .. CHECKER)
+PB_SIGNED = 9          # 1: the pattern is signed (noise, fbm): value = 0.5 + 0.5 v
+PB_NSTOPS = 10         # colour-map stops (0: the value itself is the luminance)
+PB_CHANNELS = 11       # colour-map channels, 1..4 (1 luminance, 2 LA, 3 RGB, 4 RGBA)
+PB_PARAMS = 12         # word offset of the float64 parameters (noise.N_PARAMS)
+PB_PERM = 13           # word offset of the int32 (512,) permutation table
+PB_STOPS = 14          # word offset of the float64 stops: positions, then (stops, 4) colours
+PB_HEADER = 16
 
 # --- framebuffer config ----------------------------------------------------------
 FB_HAS_ALPHA = 1

@@ -56,11 +56,12 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
                      S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
-                     U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
+                     U_PROCEDURAL, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
-from .sample import (SAMPLE_UNIT, SF_ROWS, SI_ROWS, aniso_address, levels_address,
-                     sample_unit)
+from .procedural import PROCEDURAL_UNIT, procedural_address
+from .sample import (SAMPLE_UNIT, SF_ROWS, SI_ROWS, TEX_1D, TEX_3D, aniso_address,
+                     levels_address, sample_unit)
 
 BATCH = 256
 
@@ -83,13 +84,15 @@ SHADE = KernelSignature("shader", types.none(
     _a(types.float32, 3), _a(types.uint32, 1), _a(types.int64, 1)))
 _shade = SHADE.call
 _sample = SAMPLE_UNIT.call
+_procedural = PROCEDURAL_UNIT.call
 
 #: The entry points shaders call, in ``links``.
 LINK_SAMPLE = 0
 LINK_LEVELS = 1
 LINK_BLEND = 2
 LINK_ANISO = 3
-N_LINKS = 4
+LINK_PROCEDURAL = 4
+N_LINKS = 5
 
 #: Blending, called through its address (linked when a frame blends).
 BLEND = KernelSignature("blending", types.none(
@@ -107,6 +110,11 @@ def link_blending(out: np.ndarray) -> None:
 def link_anisotropy(out: np.ndarray) -> None:
     """Fill ``out[LINK_ANISO]``, compiling anisotropic filtering on first use."""
     out[LINK_ANISO] = aniso_address()
+
+
+def link_procedural(out: np.ndarray) -> None:
+    """Fill ``out[LINK_PROCEDURAL]``, compiling procedural textures on first use."""
+    out[LINK_PROCEDURAL] = procedural_address()
 
 
 def link_texturing(out: np.ndarray) -> None:
@@ -705,6 +713,15 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         if si[ub + U_ON] == 0:
             continue
         fb = F_UNIT0 + u * FU_STRIDE
+        if si[ub + U_PROCEDURAL] != 0:
+            target = si[ub + U_TARGET]
+            dims = np.int64(3 if target == TEX_3D else (1 if target == TEX_1D else 2))
+            _procedural(links[LINK_PROCEDURAL])(
+                tex[si[ub + U_SLOT]], dims,
+                si[ub + U_WRAP_S], si[ub + U_WRAP_T], si[ub + U_WRAP_R], si[ub + U_SINGLE] == 0,
+                sfl[fb + FU_BIAS], sfl[fb + FU_BORDER:fb + FU_BORDER + 4], m, tc[u, 0], tc[u, 1],
+                tc[u, 2], tc[u, 3], dv[u], src[ROW_TEXTURE0 + u])
+            continue
         _sample(links[LINK_SAMPLE])(tex[si[ub + U_SLOT]], si[ub + U_TARGET], si[ub + U_MIN], si[ub + U_MAG],
                     si[ub + U_WRAP_S], si[ub + U_WRAP_T], si[ub + U_WRAP_R],
                     si[ub + U_ANISO] != 0, si[ub + U_SINGLE] != 0,
