@@ -31,8 +31,8 @@ at the patch edges.  Top right: solid wood; the texture matrix turns and
 shifts the block, so the teapot is cut from the log at an angle and off its
 centre line, and the rings and grain run on across every edge, into the
 spout and the lid.  Bottom: marble (a sine bent by turbulence) and blocks.
-Lighting is MODULATEd in.  (Evaluating the functions per pixel instead of
-baking them is planned: see docs/procedural_and_bump.md.)
+Lighting is MODULATEd in.  The next figure evaluates the function per
+pixel instead of baking it.
 """,
     code='''
 import numpy as np
@@ -135,6 +135,120 @@ gluSphere(gluNewQuadric(), 1.15, 48, 32)
 ctx.save("solid_textures.png")
 ''')
 
+PER_FRAGMENT = Figure(
+    name="procedural_per_fragment",
+    title="Baked into a mipmap, or evaluated per pixel",
+    panels=("baked: a 64^3 mipmapped 3D texture, trilinear", "per fragment, band limited",
+            "per fragment, at the pixel centre only", "reference: 4 x 4 samples per pixel"),
+    columns=2,
+    mesa="it uses GL_TEXGL_procedural_texture, a texgl extension Mesa does not have",
+    text="""
+The same solid wood (`frequency=16`, a little turbulence) on a floor that
+runs to the horizon and on a block standing on it, drawn four ways.  Top
+left, the classic route: `solid_mipmaps` bakes the function into a 64^3 3D
+texture with every mipmap level prefiltered, sampled with
+`GL_LINEAR_MIPMAP_LINEAR`.  The other panels bind the texture units to the
+function itself with texgl's extension: `glTexParameteri(GL_TEXTURE_3D,
+GL_TEXTURE_PROCEDURAL_TEXGL, GL_PROCEDURAL_WOOD_TEXGL)`.  Every fragment then
+evaluates the wood at its own (s, t, r), after texgen and the texture
+matrix.
+
+Top right: band limited.  Under a mipmap minification filter the fragment's
+footprint is the box of its texture-coordinate derivatives (the ones the
+LOD uses).  Noise octaves finer than that box are dropped, and the ring
+edges are box filtered over it.  The near rings stay sharp where the baked
+texture is blurred by its 64 texels, and the far ones fade to their mean
+without moire.  Bottom left: `GL_NEAREST`, the function at the pixel centre
+only, aliases as any unfiltered texture does.  Bottom right: the reference,
+the point-sampled function averaged over 4 x 4 samples per pixel.  The
+band-limited panel is the one closest to it.
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl import procedural
+from texgl.GL import *
+from texgl.GLU import *
+
+S = 256                                   # panel size in pixels
+WOOD = dict(frequency=16.0, noise=0.04, seed=3)
+OPTION = {"frequency": GL_PROCEDURAL_FREQUENCY_TEXGL, "noise": GL_PROCEDURAL_NOISE_AMOUNT_TEXGL,
+          "seed": GL_PROCEDURAL_SEED_TEXGL}
+stops = procedural.colormap_stops("wood")
+
+def baked_wood():
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    for level, img in enumerate(procedural.solid_mipmaps("wood", 64, colormap="wood", **WOOD)):
+        d, h, w = img.shape[:3]
+        glTexImage3D(GL_TEXTURE_3D, level, GL_RGB, w, h, d, 0, GL_RGB, GL_UNSIGNED_BYTE, img)
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
+
+def procedural_wood(min_filter):
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_PROCEDURAL_TEXGL, GL_PROCEDURAL_WOOD_TEXGL)
+    for name, value in WOOD.items():
+        glTexParameterf(GL_TEXTURE_3D, OPTION[name], value)
+    glProceduralColormapTEXGL(GL_TEXTURE_3D, stops[0], stops[1])
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, min_filter)
+
+def object_texgen(s_plane, t_plane, r_plane):
+    """OBJECT_LINEAR texgen: s, t, r are the planes' dot products with (x, y, z, 1)."""
+    for coord, cap, plane in ((GL_S, GL_TEXTURE_GEN_S, s_plane), (GL_T, GL_TEXTURE_GEN_T, t_plane),
+                              (GL_R, GL_TEXTURE_GEN_R, r_plane)):
+        glTexGeni(coord, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR)
+        glTexGenfv(coord, GL_OBJECT_PLANE, plane)
+        glEnable(cap)
+
+def scene(size, texture):
+    """The floor and the block on a size x size context, with ``texture()`` bound."""
+    ctx = texgl.Context(size, size)
+    glClearColor(0.12, 0.12, 0.15, 1)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glEnable(GL_DEPTH_TEST)
+    glMatrixMode(GL_PROJECTION)
+    gluPerspective(45, 1, 0.1, 100)
+    glMatrixMode(GL_MODELVIEW)
+    gluLookAt(0, 1.5, 3.0, 0, 0, -2, 0, 1, 0)
+    glBindTexture(GL_TEXTURE_3D, glGenTextures(1))
+    texture()
+    glEnable(GL_TEXTURE_3D)
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+    # The floor is cut across the log (t runs along -z): its rings are circles
+    # about the origin, 0.5 unit apart, and far away many fall in one pixel.
+    object_texgen((0.125, 0, 0, 0.5), (0, 0, -0.125, 0.5), (0, 0.125, 0, 0))
+    glBegin(GL_QUADS)
+    for x, z in ((-6, 3), (6, 3), (6, -40), (-6, -40)):
+        glVertex3f(x, 0, z)
+    glEnd()
+    # The block is cut along the log: rings on its front, grain on its sides and top.
+    object_texgen((0.5, 0, 0, 0.5), (0, 0.5, 0, 0.5), (0, 0, 0.5, 0))
+    glPushMatrix()
+    glTranslatef(1.0, 0.5, 0.4)
+    glRotatef(-30, 0, 1, 0)
+    glBegin(GL_QUADS)
+    for n, quad in (((0, 0, 1), ((-.5, -.5, .5), (.5, -.5, .5), (.5, .5, .5), (-.5, .5, .5))),
+                    ((1, 0, 0), ((.5, -.5, .5), (.5, -.5, -.5), (.5, .5, -.5), (.5, .5, .5))),
+                    ((-1, 0, 0), ((-.5, -.5, -.5), (-.5, -.5, .5), (-.5, .5, .5), (-.5, .5, -.5))),
+                    ((0, 1, 0), ((-.5, .5, .5), (.5, .5, .5), (.5, .5, -.5), (-.5, .5, -.5)))):
+        for v in quad:
+            glVertex3f(*v)
+    glEnd()
+    glPopMatrix()
+    return ctx.image()
+
+panels = [scene(S, baked_wood),
+          scene(S, lambda: procedural_wood(GL_LINEAR_MIPMAP_LINEAR)),
+          scene(S, lambda: procedural_wood(GL_NEAREST))]
+fine = scene(4 * S, lambda: procedural_wood(GL_NEAREST)).astype(np.float64)
+panels.append(np.rint(fine.reshape(S, 4, S, 4, 4).mean(axis=(1, 3))).astype(np.uint8))
+
+sheet = texgl.Context(2 * S, 2 * S)       # the four panels side by side
+glWindowPos2i(0, 0)
+glDrawPixels(2 * S, 2 * S, GL_RGBA, GL_UNSIGNED_BYTE,
+             np.vstack([np.hstack(panels[:2]), np.hstack(panels[2:])])[::-1].copy())
+sheet.save("procedural_per_fragment.png")
+''')
+
+
 CHAPTER = Chapter(
     key="procedural",
     title="Procedural textures",
@@ -142,7 +256,8 @@ CHAPTER = Chapter(
 A procedural texture is computed from a formula rather than painted or
 photographed: it has no fixed resolution and no seams, and a few
 parameters change its look.  With fixed-function GL the formula is
-evaluated ahead of time and stored in a texture.
+evaluated ahead of time and stored in a texture; texgl can also evaluate it
+per fragment, as an extension.
 """,
-    figures=(SOLID,),
+    figures=(SOLID, PER_FRAGMENT),
 )

@@ -2,8 +2,8 @@
 
 Every function here is a plain ``@njit(cache=True)`` function of scalars, a
 permutation table and a parameter vector, so the same code serves
-:mod:`texgl.procedural` (through the array wrappers at the end) and, later,
-the fragment kernel, which can call the scalar functions once per fragment.
+:mod:`texgl.procedural` (through the array wrappers at the end) and the
+fragment kernel (kernels/procedural.py), which calls them once per fragment.
 Nothing here reads a global that changes or touches a Python object.
 
 Noise
