@@ -58,7 +58,10 @@ _BLEND_FACTORS = _table(["zero", "one", "src_color", "one_minus_src_color", "dst
                          "constant_alpha", "one_minus_constant_alpha", "src_alpha_saturate"])
 _COMPARE = _table(["never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always"])
 _CAPABILITIES = _table(["depth_test", "blend", "alpha_test", "scissor_test", "cull_face",
-                        "fog", "stencil_test"])
+                        "fog", "stencil_test", "lighting", "normalize", "color_material"])
+# texgl's extension: the lighting equation per fragment (kernels/perpixel.py).
+_CAPABILITIES["per_pixel_lighting"] = _gl.GL_PER_FRAGMENT_LIGHTING_TEXGL
+_FACES = _table(["front", "back", "front_and_back"])
 # Client formats by component count, for images given without a format.
 _BY_COMPONENTS = {1: "luminance", 2: "luminance_alpha", 3: "rgb", 4: "rgba"}
 
@@ -68,7 +71,7 @@ def choices(kind: str) -> list[str]:
 
     Parameters
     ----------
-    kind : {'wrap', 'filter', 'env', 'format', 'primitive', 'blend', 'compare', 'capability'}
+    kind : {'wrap', 'filter', 'env', 'format', 'primitive', 'blend', 'compare', 'capability', 'face'}
 
     Raises
     ------
@@ -128,7 +131,7 @@ def _check_renderer(where: str, texture, renderer) -> None:
 
 _KINDS = {"wrap": _WRAPS, "filter": _FILTERS, "env": _ENV_MODES, "format": _FORMATS,
           "primitive": _PRIMITIVES, "blend": _BLEND_FACTORS, "compare": _COMPARE,
-          "capability": _CAPABILITIES}
+          "capability": _CAPABILITIES, "face": _FACES}
 
 
 class Texture:
@@ -296,6 +299,25 @@ class ProceduralTexture(Texture):
                 f"{self.format}>")
 
 
+def _vector(where: str, arg: str, value, n: int) -> np.ndarray:
+    """``value`` as n finite floats, or a TypeError / ValueError naming the argument."""
+    a = _numeric(where, arg, value, f"({n},)").reshape(-1)
+    if a.shape != (n,):
+        raise ValueError(f"{where}: {arg} must be {n} numbers, got shape {np.shape(value)}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{where}: {arg} must be finite, got {a.tolist()}")
+    return a
+
+
+def _scalar(where: str, arg: str, value) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{where}: {arg} must be a number, got {type(value).__name__} {value!r}")
+    v = float(value)
+    if not np.isfinite(v):
+        raise ValueError(f"{where}: {arg} must be finite, got {v}")
+    return v
+
+
 def _vec4(v, where: str = "texgl.api", arg: str = "color") -> list[float]:
     """An RGB or RGBA colour as 4 floats (alpha 1 when not given)."""
     try:
@@ -385,7 +407,9 @@ class Renderer:
 
     def enable(self, *capabilities: str) -> None:
         """Enable capabilities: 'depth_test', 'blend', 'alpha_test', 'scissor_test',
-        'cull_face', 'fog', 'stencil_test'."""
+        'cull_face', 'fog', 'stencil_test', 'lighting', 'normalize', 'color_material',
+        and 'per_pixel_lighting' (texgl's extension: the lighting equation per
+        fragment with the interpolated normal, docs/procedural_and_bump.md)."""
         caps = [_pick("capability", c, "Renderer.enable") for c in capabilities]
         self._use()
         for c in caps:
@@ -578,8 +602,87 @@ class Renderer:
         tex.set_filter("linear_mipmap_linear" if antialias else "nearest", "linear")
         return tex
 
+    def light(self, index: int = 0, *, position=None, ambient=None, diffuse=None, specular=None,
+              spot_direction=None, spot_cutoff=None, spot_exponent=None,
+              attenuation=None) -> None:
+        """Set light ``index`` (0..7) and switch it on; arguments left out keep their values.
+
+        Parameters
+        ----------
+        position : 4 floats
+            Homogeneous, in the current modelview's eye space (w = 0: a
+            directional light towards the origin).
+        ambient, diffuse, specular : 4 floats
+        spot_direction : 3 floats
+        spot_cutoff : float
+            0..90, or 180 (no spot).
+        spot_exponent : float
+            0..128.
+        attenuation : 3 floats
+            Constant, linear and quadratic factors, >= 0.
+        """
+        where = "Renderer.light"
+        if isinstance(index, bool) or not isinstance(index, (int, np.integer)) \
+                or not 0 <= int(index) <= 7:
+            raise ValueError(f"{where}: index must be a light number 0..7, got {index!r}")
+        vecs = {}
+        for arg, value, n in (("position", position, 4), ("ambient", ambient, 4),
+                              ("diffuse", diffuse, 4), ("specular", specular, 4),
+                              ("spot_direction", spot_direction, 3),
+                              ("attenuation", attenuation, 3)):
+            if value is not None:
+                vecs[arg] = _vector(where, arg, value, n)
+        if "attenuation" in vecs and np.any(vecs["attenuation"] < 0):
+            raise ValueError(f"{where}: attenuation factors must be >= 0")
+        scalars = {}
+        for arg, value, ok, text in (
+                ("spot_cutoff", spot_cutoff, lambda v: 0 <= v <= 90 or v == 180, "0..90 or 180"),
+                ("spot_exponent", spot_exponent, lambda v: 0 <= v <= 128, "0..128")):
+            if value is not None:
+                v = _scalar(where, arg, value)
+                if not ok(v):
+                    raise ValueError(f"{where}: {arg} must be {text}, got {v}")
+                scalars[arg] = v
+        names = {"position": _gl.GL_POSITION, "ambient": _gl.GL_AMBIENT,
+                 "diffuse": _gl.GL_DIFFUSE, "specular": _gl.GL_SPECULAR,
+                 "spot_direction": _gl.GL_SPOT_DIRECTION, "spot_cutoff": _gl.GL_SPOT_CUTOFF,
+                 "spot_exponent": _gl.GL_SPOT_EXPONENT}
+        self._use()
+        light = _gl.GL_LIGHT0 + int(index)
+        for arg, v in vecs.items():
+            if arg == "attenuation":
+                for pname, f in zip((_gl.GL_CONSTANT_ATTENUATION, _gl.GL_LINEAR_ATTENUATION,
+                                     _gl.GL_QUADRATIC_ATTENUATION), v):
+                    _gl.glLightf(light, pname, float(f))
+            else:
+                _gl.glLightfv(light, names[arg], v)
+        for arg, v in scalars.items():
+            _gl.glLightf(light, names[arg], v)
+        _gl.glEnable(light)
+
+    def material(self, face: str = "front_and_back", *, ambient=None, diffuse=None,
+                 specular=None, emission=None, shininess=None) -> None:
+        """Set the material of ``face`` ('front', 'back', 'front_and_back');
+        colours are 4 floats, ``shininess`` 0..128."""
+        where = "Renderer.material"
+        f = _pick("face", face, where, "face")
+        vecs = {arg: _vector(where, arg, v, 4) for arg, v in
+                (("ambient", ambient), ("diffuse", diffuse), ("specular", specular),
+                 ("emission", emission)) if v is not None}
+        shin = None
+        if shininess is not None:
+            shin = _scalar(where, "shininess", shininess)
+            if not 0 <= shin <= 128:
+                raise ValueError(f"{where}: shininess must be 0..128, got {shin}")
+        self._use()
+        for arg, v in vecs.items():
+            _gl.glMaterialfv(f, getattr(_gl, "GL_" + arg.upper()), v)
+        if shin is not None:
+            _gl.glMaterialf(f, _gl.GL_SHININESS, shin)
+
     def draw(self, primitive: str, vertices, *, colors=None, texcoords=None, indices=None,
-             texture: Texture | None = None, env: str = "modulate", env_color=None) -> None:
+             texture: Texture | None = None, env: str = "modulate", env_color=None,
+             normals=None, normal_map: Texture | None = None) -> None:
         """Draw ``vertices`` (n, 2..4) as ``primitive`` ('triangles', 'quads', ...).
 
         Parameters
@@ -592,6 +695,12 @@ class Renderer:
         texture : Texture, optional
             A texture of *this* renderer, combined with the colour by ``env``
             ('replace', 'modulate', 'decal', 'blend', 'add'; 'blend' uses ``env_color``).
+        normals : array_like (n, 3), optional
+            One normal per vertex, for lighting (:meth:`light`, :meth:`enable`).
+        normal_map : Texture, optional
+            A normal map (``texgl.bump.normal_map``) sampled at ``texcoords``: under
+            'per_pixel_lighting' it turns each fragment's normal in the tangent
+            frame of (s, t) (texgl's GL_NORMAL_MAP_TEXGL, on texture unit 1).
         """
         where = "Renderer.draw"
         mode = _pick("primitive", primitive, where, "primitive")
@@ -626,8 +735,18 @@ class Renderer:
                 raise ValueError(f"{where}: indices must be in 0..{n - 1} (there are {n} "
                                  f"vertices), got {raw.min()}..{raw.max()}")
             idx = raw.astype(np.uint32)
+        nrm = None
+        if normals is not None:
+            nrm = _numeric(where, "normals", normals, f"({n}, 3)")
+            if nrm.shape != (n, 3):
+                raise ValueError(f"{where}: normals must have shape ({n}, 3) -- one normal per "
+                                 f"vertex -- got {nrm.shape}")
         if texture is not None:
             _check_renderer(where, texture, self)
+        if normal_map is not None:
+            _check_renderer(where, normal_map, self)
+            if t is None:
+                raise ValueError(f"{where}: normal_map needs texcoords (it is sampled at them)")
         ec = None if env_color is None else _vec4(env_color, where, "env_color")
         self._use()
         arrays = [(_gl.GL_VERTEX_ARRAY, lambda: _gl.glVertexPointer(v.shape[1], _gl.GL_FLOAT, 0, v))]
@@ -635,9 +754,13 @@ class Renderer:
             arrays.append((_gl.GL_COLOR_ARRAY, lambda: _gl.glColorPointer(c.shape[1], _gl.GL_FLOAT, 0, c)))
         if t is not None:
             arrays.append((_gl.GL_TEXTURE_COORD_ARRAY, lambda: _gl.glTexCoordPointer(t.shape[1], _gl.GL_FLOAT, 0, t)))
+        if nrm is not None:
+            arrays.append((_gl.GL_NORMAL_ARRAY, lambda: _gl.glNormalPointer(_gl.GL_FLOAT, 0, nrm)))
         for cap, setup in arrays:
             setup()
             _gl.glEnableClientState(cap)
+        if normal_map is not None:
+            self._bind_normal_map(normal_map, t)
         if texture is not None:
             _gl.glBindTexture(texture._target, texture.name)
             _gl.glTexEnvi(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_MODE, envmode)
@@ -654,6 +777,27 @@ class Renderer:
                 _gl.glDisableClientState(cap)
             if texture is not None:
                 _gl.glDisable(texture._target)
+            if normal_map is not None:
+                self._unbind_normal_map(normal_map)
+
+    def _bind_normal_map(self, tex: Texture, t: np.ndarray) -> None:
+        _gl.glActiveTexture(_gl.GL_TEXTURE1)
+        _gl.glBindTexture(tex._target, tex.name)
+        _gl.glTexEnvi(_gl.GL_TEXTURE_ENV, _gl.GL_TEXTURE_ENV_MODE, _gl.GL_NORMAL_MAP_TEXGL)
+        _gl.glEnable(tex._target)
+        _gl.glClientActiveTexture(_gl.GL_TEXTURE1)
+        _gl.glTexCoordPointer(t.shape[1], _gl.GL_FLOAT, 0, t)
+        _gl.glEnableClientState(_gl.GL_TEXTURE_COORD_ARRAY)
+        _gl.glClientActiveTexture(_gl.GL_TEXTURE0)
+        _gl.glActiveTexture(_gl.GL_TEXTURE0)
+
+    def _unbind_normal_map(self, tex: Texture) -> None:
+        _gl.glActiveTexture(_gl.GL_TEXTURE1)
+        _gl.glDisable(tex._target)
+        _gl.glClientActiveTexture(_gl.GL_TEXTURE1)
+        _gl.glDisableClientState(_gl.GL_TEXTURE_COORD_ARRAY)
+        _gl.glClientActiveTexture(_gl.GL_TEXTURE0)
+        _gl.glActiveTexture(_gl.GL_TEXTURE0)
 
     def image(self) -> np.ndarray:
         """The framebuffer as an (h, w, 4) uint8 array, top row first."""

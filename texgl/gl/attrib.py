@@ -48,7 +48,8 @@ _GROUP_CAPS = {
     "pixel_mode": ["GL_COLOR_TABLE", "GL_POST_CONVOLUTION_COLOR_TABLE",
                    "GL_POST_COLOR_MATRIX_COLOR_TABLE", "GL_CONVOLUTION_1D", "GL_CONVOLUTION_2D",
                    "GL_SEPARABLE_2D", "GL_HISTOGRAM", "GL_MINMAX"],
-    "lighting": ["GL_LIGHTING", "GL_COLOR_MATERIAL"] + [f"GL_LIGHT{i}" for i in range(8)],
+    "lighting": ["GL_LIGHTING", "GL_COLOR_MATERIAL", "GL_PER_FRAGMENT_LIGHTING_TEXGL"]
+                + [f"GL_LIGHT{i}" for i in range(8)],
     "fog": ["GL_FOG", "GL_COLOR_SUM"],
     "depth_buffer": ["GL_DEPTH_TEST"],
     "stencil_buffer": ["GL_STENCIL_TEST"],

@@ -22,8 +22,9 @@ class GLenum(int):
         return (GLenum, (self.name, int(self)))
 
 
-#: texgl's own extension, GL_TEXGL_procedural_texture (texgl/gl/procedural.py,
-#: docs/procedural_and_bump.md), in a range no registered GL enum uses.
+#: texgl's own extensions, GL_TEXGL_procedural_texture (texgl/gl/procedural.py) and
+#: GL_TEXGL_per_fragment_lighting (docs/procedural_and_bump.md), in a range no
+#: registered GL enum uses.
 TEXGL_VALUES = {
     "GL_TEXTURE_PROCEDURAL_TEXGL": 0x7FF00,
     "GL_PROCEDURAL_NOISE_TEXGL": 0x7FF01,
@@ -41,6 +42,9 @@ TEXGL_VALUES = {
     "GL_PROCEDURAL_GAIN_TEXGL": 0x7FF15,
     "GL_PROCEDURAL_SEED_TEXGL": 0x7FF16,
     "GL_PROCEDURAL_COLORMAP_STOPS_TEXGL": 0x7FF17,
+    # GL_TEXGL_per_fragment_lighting (kernels/perpixel.py)
+    "GL_PER_FRAGMENT_LIGHTING_TEXGL": 0x7FF20,
+    "GL_NORMAL_MAP_TEXGL": 0x7FF21,
 }
 
 CONSTANTS = {name: GLenum(name, value) for name, value in {**VALUES, **TEXGL_VALUES}.items()}

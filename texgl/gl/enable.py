@@ -29,6 +29,8 @@ _CAPS = {
     K.GL_LIGHTING: ("lighting", "enabled"),
     K.GL_COLOR_MATERIAL: ("lighting", "color_material"),
     K.GL_COLOR_SUM: ("lighting", "color_sum"),
+    # texgl's extension: the lighting equation per fragment (kernels/perpixel.py).
+    K.GL_PER_FRAGMENT_LIGHTING_TEXGL: ("lighting", "per_fragment"),
 }
 for _i in range(6):
     _CAPS[K.GL_CLIP_PLANE0 + _i] = ("transform", ("clip_plane_enabled", _i))

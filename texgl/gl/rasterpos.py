@@ -123,7 +123,7 @@ def _raster_attrs(ctx, rp):
     if rp.attrs is not None:
         return rp.attrs
     params = draw_params(ctx)
-    attrs = np.zeros(VaryingLayout.width(len(params.units)), np.float32)
+    attrs = np.zeros(pipeline_draw.varying_width(params), np.float32)
     attrs[VaryingLayout.COLOR] = rp.color
     attrs[VaryingLayout.FOG] = rp.distance
     for i, u in enumerate(params.units):

@@ -28,7 +28,8 @@ _FILTER_CONTROL = int(K.GL_TEXTURE_FILTER_CONTROL)
 
 _MODES = {int(K.GL_REPLACE): EnvMode.REPLACE, int(K.GL_MODULATE): EnvMode.MODULATE,
           int(K.GL_DECAL): EnvMode.DECAL, int(K.GL_BLEND): EnvMode.BLEND,
-          int(K.GL_ADD): EnvMode.ADD, int(K.GL_COMBINE): EnvMode.COMBINE}
+          int(K.GL_ADD): EnvMode.ADD, int(K.GL_COMBINE): EnvMode.COMBINE,
+          int(K.GL_NORMAL_MAP_TEXGL): EnvMode.NORMAL_MAP}
 _MODE_ENUM = {v: k for k, v in _MODES.items()}
 
 _FUNCS = {int(K.GL_REPLACE): CombineFunc.REPLACE, int(K.GL_MODULATE): CombineFunc.MODULATE,

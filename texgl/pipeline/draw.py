@@ -104,7 +104,7 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     """
     scene = fb.scene
     consts = front_end_constants(params)
-    k = VaryingLayout.width(len(params.units))
+    k = varying_width(params)
     flat = _flat(params, k)
     row = scene.state_row(backend_state(params, fb))
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
@@ -118,6 +118,16 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
                            scene.geom, scene.info, scene.box, scene.planes, _links(kind, params))
     scene.commit(n, words)
+
+
+def per_fragment_lighting(params: DrawParams) -> bool:
+    """Whether the draw lights per fragment (GL_PER_FRAGMENT_LIGHTING_TEXGL with lighting on)."""
+    return params.lighting is not None and params.lighting.per_fragment
+
+
+def varying_width(params: DrawParams) -> int:
+    """Columns of the draw's varyings (fragments.VaryingLayout)."""
+    return VaryingLayout.width(len(params.units), per_fragment_lighting(params))
 
 
 def _flat(params: DrawParams, k: int) -> np.ndarray:
@@ -270,6 +280,11 @@ def _flat_columns(k: int, params) -> np.ndarray:
     if params.shade_model == ShadeModel.FLAT:
         flat[VaryingLayout.COLOR] = True
         flat[VaryingLayout.SECONDARY] = True
+        if per_fragment_lighting(params):
+            # Flat shading lights per fragment with the provoking vertex's
+            # normal and colour (the position still varies).
+            c0 = VaryingLayout.lighting(len(params.units))
+            flat[c0 + 4:c0 + VaryingLayout.LIGHTING_WIDTH] = True
     if not params.color_sum:
         flat[VaryingLayout.SECONDARY] = True
     if params.fog is None:
@@ -294,7 +309,7 @@ def backend_state(params: DrawParams, fb) -> BackendState:
         return params._backend
     ints = np.zeros(L.N_STATE_I, np.int64)
     floats = np.zeros(L.N_STATE_F, np.float32)
-    k = VaryingLayout.width(len(params.units))
+    k = varying_width(params)
     ints[L.S_K] = k
     flat = _flat_columns(k, params)
     ints[L.S_FLAT] = int(sum(1 << c for c in np.flatnonzero(flat)))
@@ -349,8 +364,29 @@ def backend_state(params: DrawParams, fb) -> BackendState:
         floats[fb_ + L.FU_ALPHA_SCALE] = c.alpha_scale
         blobs[u.unit] = u.images.blob
     ints[L.S_NUNITS] = max((u.unit for u in params.units), default=-1) + 1
+    ints[L.S_NORMAL_MAP] = -1
+    if per_fragment_lighting(params):
+        _pack_fragment_lighting(params, ints, floats)
     params._backend = BackendState(ints, floats, tuple(blobs))
     return params._backend
+
+
+def _pack_fragment_lighting(params: DrawParams, ints: np.ndarray, floats: np.ndarray) -> None:
+    """Per-fragment lighting's constants in the state row (layout.S_LIGHTING ...): the
+    same lights, materials and flags the per-vertex stage gets (lighting.pack_lighting)."""
+    lights_f, lights_i, mats, ambient, lflags = _static_constants(params)[1]
+    nl = lights_f.shape[0]
+    ints[L.S_LIGHTING] = 1
+    ints[L.S_LIGHT_COLUMN] = VaryingLayout.lighting(len(params.units))
+    ints[L.S_LFLAGS:L.S_LFLAGS + VX.LFLAGS] = lflags
+    ints[L.S_LIGHTS_I:L.S_LIGHTS_I + nl * VX.LIGHT_I] = lights_i.reshape(-1)
+    floats[L.F_LIGHTS:L.F_LIGHTS + nl * VX.LIGHT_F] = lights_f.reshape(-1)
+    floats[L.F_MATS:L.F_MATS + 2 * VX.MAT_F] = mats.reshape(-1)
+    floats[L.F_MODEL_AMBIENT:L.F_MODEL_AMBIENT + 4] = ambient
+    for u in params.units:
+        if u.combine.normal_map:
+            ints[L.S_NORMAL_MAP] = u.unit
+            break
 
 
 # --- the current raster position and pixel rectangles (spec 2.13, 3.6.4, 3.7) ---------

@@ -16,7 +16,8 @@ class VaryingLayout:
     """Column layout of the ``attrs`` varyings array (see docs/ARCHITECTURE.md).
 
     Colour 0:4, secondary colour 4:8, fog coordinate 8, then (s, t, r, q) for
-    each active texture unit, in unit order.
+    each active texture unit, in unit order, then with per-fragment lighting
+    its 11 columns (:meth:`lighting`).
     """
 
     COLOR = slice(0, 4)
@@ -30,9 +31,20 @@ class VaryingLayout:
         start = VaryingLayout.TEXCOORD0 + 4 * i
         return slice(start, start + 4)
 
+    #: Columns of per-fragment lighting (kernels/layout.py S_LIGHT_COLUMN): eye
+    #: position (x, y, z, 1), eye normal (3), current colour (4).
+    LIGHTING_WIDTH = 11
+
     @staticmethod
-    def width(n_texcoords: int) -> int:
-        """Number of columns for ``n_texcoords`` texture coordinate sets."""
+    def width(n_texcoords: int, per_fragment_lighting: bool = False) -> int:
+        """Number of columns for ``n_texcoords`` texture coordinate sets (and the
+        lighting columns after them)."""
+        return (VaryingLayout.TEXCOORD0 + 4 * n_texcoords
+                + (VaryingLayout.LIGHTING_WIDTH if per_fragment_lighting else 0))
+
+    @staticmethod
+    def lighting(n_texcoords: int) -> int:
+        """First lighting column after ``n_texcoords`` texture coordinate sets."""
         return VaryingLayout.TEXCOORD0 + 4 * n_texcoords
 
 

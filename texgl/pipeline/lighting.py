@@ -110,6 +110,9 @@ class LightingParams:
     color_material : tuple of two 4-tuples of bool
         For (front, back): which of (emission, ambient, diffuse, specular)
         follow the vertex colour; all False when GL_COLOR_MATERIAL is off.
+    per_fragment : bool
+        GL_PER_FRAGMENT_LIGHTING_TEXGL: evaluate the equation per fragment
+        with the interpolated, normalised normal (kernels/perpixel.py).
     """
 
     lights: tuple = ()
@@ -122,6 +125,7 @@ class LightingParams:
     normalize: bool = False
     rescale_normal: bool = False
     color_material: tuple = ((False,) * 4, (False,) * 4)
+    per_fragment: bool = False
 
 
 @dataclass
@@ -293,5 +297,6 @@ def pack_lighting(params: LightingParams | None):
     flags[V.LG_TWO_SIDE] = params.two_side
     flags[V.LG_SEPARATE_SPECULAR] = params.separate_specular
     flags[V.LG_NLIGHTS] = nl
+    flags[V.LG_PER_FRAGMENT] = params.per_fragment
     flags[V.LG_TRACK:V.LG_TRACK + 8] = [bool(t) for face in params.color_material for t in face]
     return lf, li, mats, np.asarray(params.model_ambient, _F), flags

@@ -121,6 +121,7 @@ class EnvMode(IntEnum):
     BLEND = 3
     ADD = 4
     COMBINE = 5
+    NORMAL_MAP = 6     # texgl extension: the texel is a normal for per-fragment lighting
 
 
 class CombineFunc(IntEnum):

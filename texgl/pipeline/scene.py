@@ -40,7 +40,7 @@ from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
 from .kernels.tile import (N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
-                           link_blending, link_procedural, link_texturing)
+                           link_blending, link_lighting, link_procedural, link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -327,9 +327,14 @@ def _procedural(scene) -> bool:
     return bool((proc != 0).any())
 
 
+def _fragment_lighting(scene) -> bool:
+    return bool((scene.state_i[:scene.n_states, L.S_LIGHTING] != 0).any())
+
+
 #: What the shaders may call, when a frame needs it, and what compiles it.
 _OPTIONAL_LINKS = [(_texturing, link_texturing), (_blending, link_blending),
-                   (_anisotropy, link_anisotropy), (_procedural, link_procedural)]
+                   (_anisotropy, link_anisotropy), (_procedural, link_procedural),
+                   (_fragment_lighting, link_lighting)]
 
 
 def _links(scene) -> np.ndarray:

@@ -54,6 +54,10 @@ class CombineParams:
         SRC_ALPHA or ONE_MINUS_SRC_ALPHA only.
     rgb_scale, alpha_scale : float
         1, 2 or 4.
+    normal_map : bool
+        GL_NORMAL_MAP_TEXGL (texgl extension): the unit's texel is a
+        tangent-space normal for per-fragment lighting, encoded as
+        (n + 1) / 2; the unit passes the previous colour on.
     """
 
     rgb_func: CombineFunc
@@ -64,6 +68,7 @@ class CombineParams:
     alpha_operands: tuple
     rgb_scale: float = 1.0
     alpha_scale: float = 1.0
+    normal_map: bool = False
 
     def __post_init__(self):
         object.__setattr__(self, "rgb_func", CombineFunc(self.rgb_func))
@@ -135,6 +140,12 @@ def lower_legacy_env(mode: EnvMode, base: BaseFormat) -> CombineParams:
         base = BaseFormat.LUMINANCE
     if mode == EnvMode.COMBINE:
         raise ValueError("EnvMode.COMBINE is already combiner state; nothing to lower")
+    if mode == EnvMode.NORMAL_MAP:
+        # The texel feeds per-fragment lighting (kernels/perpixel.py); the colour
+        # passes through as REPLACE of PREVIOUS.
+        return CombineParams(_F.REPLACE, _F.REPLACE, (_S.PREVIOUS,) + _DEFAULT_RGB_SOURCES[1:],
+                             _DEFAULT_RGB_OPERANDS, (_S.PREVIOUS,) + _DEFAULT_ALPHA_SOURCES[1:],
+                             _DEFAULT_ALPHA_OPERANDS, normal_map=True)
     rgb_src = list(_DEFAULT_RGB_SOURCES)
     rgb_op = list(_DEFAULT_RGB_OPERANDS)
     a_src = list(_DEFAULT_ALPHA_SOURCES)

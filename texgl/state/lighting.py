@@ -91,6 +91,7 @@ class LightingState(Versioned):
         self.color_material_mode = "ambient_and_diffuse"
         self._color_material = False                  # GL_COLOR_MATERIAL
         self.color_sum = False                        # GL_COLOR_SUM (spec 3.9)
+        self.per_fragment = False                     # GL_PER_FRAGMENT_LIGHTING_TEXGL
 
     # glEnable(GL_LIGHTi) goes through this list (texgl.gl.enable).
     @property
@@ -158,6 +159,7 @@ class LightingState(Versioned):
             normalize=normalize,
             rescale_normal=rescale_normal,
             color_material=tuple(flags),
+            per_fragment=self.per_fragment,
         )
 
 

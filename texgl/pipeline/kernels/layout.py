@@ -84,7 +84,19 @@ U_PROCEDURAL = 25      # 1: the unit's texture is a procedural function (blob ST
 U_STRIDE = 26
 
 MAX_UNITS = 8
-N_STATE_I = S_UNIT0 + MAX_UNITS * U_STRIDE
+
+# Per-fragment lighting (texgl extension GL_PER_FRAGMENT_LIGHTING_TEXGL,
+# kernels/perpixel.py), after the unit blocks.  The lighting varyings start at
+# S_LIGHT_COLUMN: eye position (x, y, z, 1), eye normal (3), current colour (4)
+# (fragments.VaryingLayout.lighting); the secondary colour's alpha column
+# carries the facing (+1 front, -1 back) under two-sided lighting.
+MAX_LIGHTS = 8
+S_LIGHTING = S_UNIT0 + MAX_UNITS * U_STRIDE   # 1: light per fragment
+S_LIGHT_COLUMN = S_LIGHTING + 1
+S_NORMAL_MAP = S_LIGHTING + 2                  # unit whose texel is a tangent-space normal, or -1
+S_LFLAGS = S_LIGHTING + 3                      # kernels/vertex.py LG_* flags (LFLAGS)
+S_LIGHTS_I = S_LFLAGS + 17                     # MAX_LIGHTS x LIGHT_I
+N_STATE_I = S_LIGHTS_I + MAX_LIGHTS * 3
 
 # float row
 F_ALPHA_REF = 0
@@ -105,7 +117,10 @@ FU_RGB_SCALE = 13
 FU_ALPHA_SCALE = 14
 FU_STRIDE = 15
 
-N_STATE_F = F_UNIT0 + MAX_UNITS * FU_STRIDE
+F_LIGHTS = F_UNIT0 + MAX_UNITS * FU_STRIDE  # MAX_LIGHTS x LIGHT_F (kernels/vertex.py LF_*)
+F_MATS = F_LIGHTS + MAX_LIGHTS * 30            # 2 x MAT_F (front, back materials)
+F_MODEL_AMBIENT = F_MATS + 2 * 17              # 4
+N_STATE_F = F_MODEL_AMBIENT + 4
 
 # --- clear table (scene.clear_i int64, scene.clear_f float32) ----------------------
 C_X0 = 0

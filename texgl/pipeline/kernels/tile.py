@@ -56,9 +56,10 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
                      S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
-                     U_PROCEDURAL, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
+                     U_PROCEDURAL, S_LIGHTING, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
+from .perpixel import LIGHT_FRAGMENTS, lighting_address
 from .procedural import PROCEDURAL_UNIT, procedural_address
 from .sample import (SAMPLE_UNIT, SF_ROWS, SI_ROWS, TEX_1D, TEX_3D, aniso_address,
                      levels_address, sample_unit)
@@ -85,6 +86,7 @@ SHADE = KernelSignature("shader", types.none(
 _shade = SHADE.call
 _sample = SAMPLE_UNIT.call
 _procedural = PROCEDURAL_UNIT.call
+_light = LIGHT_FRAGMENTS.call
 
 #: The entry points shaders call, in ``links``.
 LINK_SAMPLE = 0
@@ -92,7 +94,8 @@ LINK_LEVELS = 1
 LINK_BLEND = 2
 LINK_ANISO = 3
 LINK_PROCEDURAL = 4
-N_LINKS = 5
+LINK_LIGHTING = 5
+N_LINKS = 6
 
 #: Blending, called through its address (linked when a frame blends).
 BLEND = KernelSignature("blending", types.none(
@@ -115,6 +118,11 @@ def link_anisotropy(out: np.ndarray) -> None:
 def link_procedural(out: np.ndarray) -> None:
     """Fill ``out[LINK_PROCEDURAL]``, compiling procedural textures on first use."""
     out[LINK_PROCEDURAL] = procedural_address()
+
+
+def link_lighting(out: np.ndarray) -> None:
+    """Fill ``out[LINK_LIGHTING]``, compiling per-fragment lighting on first use."""
+    out[LINK_LIGHTING] = lighting_address()
 
 
 def link_texturing(out: np.ndarray) -> None:
@@ -696,8 +704,9 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         col0 = si[ub + U_COLUMN]
         for c in range(4):
             _varying_row(planes, po, single, flat, col0 + c, m, fxy, inv, tc[u, c])
-        # Texture-coordinate derivatives per 2x2 quad, when a level of detail is needed.
-        if si[ub + U_SINGLE] == 0:
+        # Texture-coordinate derivatives per 2x2 quad, when a level of detail (or a
+        # normal map's tangent frame, kernels/perpixel.py) needs them.
+        if si[ub + U_SINGLE] == 0 or u == si[S_NORMAL_MAP]:
             if fragments:
                 # A pixel rectangle has constant coordinates: lambda is -inf
                 # (magnification, spec 3.8.8).
@@ -730,6 +739,9 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     sfl[fb + FU_MAX_ANISO], m, tc[u, 0], tc[u, 1], tc[u, 2], tc[u, 3], dv[u],
                     src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS],
                     links[LINK_ANISO])
+    if si[S_LIGHTING] != 0 and not fragments:
+        _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, nunits,
+                           src, extra, dv, vals, links)
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
             _combine_unit(si, sfl, u, nunits, m, src, arg)
@@ -750,6 +762,35 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
     if tests and not early:
         _depth_stencil(si, m, pos, zq, alive, depth, stencil)
     _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, links)
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, nunits, src,
+                       extra, dv, vals, links):
+    """Per-fragment lighting (kernels/perpixel.py): interpolate the lighting
+    varyings into the sampler's scratch (free once every unit has sampled),
+    light, and start the combiners from the lit colour."""
+    lc = si[S_LIGHT_COLUMN]
+    geo = vals[0]
+    col = vals[1]
+    dpos = vals[2]
+    for c in range(3):
+        _varying_row(planes, po, single, flat, lc + c, m, fxy, inv, geo[c])
+        _varying_row(planes, po, single, flat, lc + 4 + c, m, fxy, inv, geo[3 + c])
+    _varying_row(planes, po, single, flat, _COL_SECONDARY + 3, m, fxy, inv, geo[6])
+    for c in range(4):
+        _varying_row(planes, po, single, flat, lc + 7 + c, m, fxy, inv, col[c])
+    nmu = si[S_NORMAL_MAP]
+    has_nmap = 0 <= nmu < nunits and si[S_UNIT0 + nmu * U_STRIDE + U_ON] != 0
+    if not has_nmap:
+        nmu = 0
+    else:
+        _derivative_rows(planes, po, flat, lc, m, pos, hs, dpos)
+    _light(links[LINK_LIGHTING])(si, sfl, m, geo, col, dpos, src[ROW_TEXTURE0 + nmu], dv[nmu],
+                                 has_nmap, src[ROW_PRIMARY], extra)
+    for c in range(4):
+        for i in range(m):
+            src[ROW_PREVIOUS, c, i] = src[ROW_PRIMARY, c, i]
 
 
 @njit(cache=True, inline="always")

@@ -71,7 +71,9 @@ LG_RESCALE = 5
 LG_NLIGHTS = 6
 LG_TRACK = 7          # 8 entries: colour material of (front, back) x (emission, ambient, diffuse, specular)
 LG_FOG_COORD = 15     # the fog coordinate comes from the vertex (FOG_COORDINATE source)
-LFLAGS = 16
+LG_PER_FRAGMENT = 16  # light per fragment too: write the lighting varyings (kernels/perpixel.py)
+LFLAGS = 17
+LIGHTING_WIDTH = 11   # lighting varyings (fragments.VaryingLayout.LIGHTING_WIDTH)
 
 # Texgen modes (texgl.pipeline.modes.TexGenMode); -1 = not generated
 TG_OBJECT_LINEAR = 0
@@ -158,6 +160,36 @@ def light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambie
     vx = np.float32(eye[i, 0])
     vy = np.float32(eye[i, 1])
     vz = np.float32(eye[i, 2])
+    nfaces = 2 if flags[LG_TWO_SIDE] else 1
+    for side in range(nfaces):
+        dst = out if side == 0 else back
+        p0, p1, p2, alpha, s0, s1, s2 = light_point(
+            nx, ny, nz, vx, vy, vz, rec[i, R_COLOR], rec[i, R_COLOR + 1], rec[i, R_COLOR + 2],
+            rec[i, R_COLOR + 3], side, lights_f, lights_i, mats, model_ambient, flags)
+        dst[i, 0] = p0
+        dst[i, 1] = p1
+        dst[i, 2] = p2
+        dst[i, 3] = alpha
+        dst[i, 4] = s0
+        dst[i, 5] = s1
+        dst[i, 6] = s2
+        dst[i, 7] = _F1
+
+
+@njit(cache=True, inline="always")
+def light_point(nx, ny, nz, vx, vy, vz, c0, c1, c2, c3, side, lights_f, lights_i, mats,
+                model_ambient, flags):
+    """The lighting equation (spec 2.14.1) at one point, float32, as Mesa's
+    fixed-function vertex program computes it.
+
+    (nx, ny, nz) is the eye normal, (vx, vy, vz) the eye position, (c0..c3)
+    the current colour (the material where colour material tracks it),
+    ``side`` 0 for the front material, 1 for the back one (the normal is
+    then negated).  Returns the clamped primary colour (r, g, b, a) and
+    secondary (r, g, b): the specular term with SEPARATE_SPECULAR_COLOR, else 0.
+    The per-vertex stage and per-fragment lighting (kernels/perpixel.py)
+    share it.
+    """
     ex = _F0
     ey = _F0
     ez = _F0
@@ -166,128 +198,119 @@ def light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambie
         ex = vx * r
         ey = vy * r
         ez = vz * r
-    nfaces = 2 if flags[LG_TWO_SIDE] else 1
     separate = flags[LG_SEPARATE_SPECULAR] != 0
-    for side in range(nfaces):
-        dst = out if side == 0 else back
-        # Per-face material: the vertex colour where colour material tracks it.
-        tb = LG_TRACK + 4 * side
-        p0 = _F0
-        p1 = _F0
-        p2 = _F0
-        s0 = _F0
-        s1 = _F0
-        s2 = _F0
-        for c in range(3):
-            em = rec[i, R_COLOR + c] if flags[tb] else mats[side, MF_EMISSION + c]
-            am = rec[i, R_COLOR + c] if flags[tb + 1] else mats[side, MF_AMBIENT + c]
-            v = em + am * model_ambient[c]
-            if c == 0:
-                p0 = v
-            elif c == 1:
-                p1 = v
-            else:
-                p2 = v
-        alpha = rec[i, R_COLOR + 3] if flags[tb + 2] else mats[side, MF_DIFFUSE + 3]
-        shin = mats[side, MF_SHININESS]
-        sign = _F1 if side == 0 else np.float32(-1.0)
-        for li in range(flags[LG_NLIGHTS]):
-            lf = lights_f[li]
-            # VP, its half vector and the attenuation x spot factor (_light_geometry).
-            if lights_i[li, LI_DIRECTIONAL]:
-                px = lf[LF_VP]
-                py = lf[LF_VP + 1]
-                pz = lf[LF_VP + 2]
-                dist = _F0
-            else:
-                w = lf[LF_POSITION + 3]
-                px = lf[LF_POSITION] / w - vx
-                py = lf[LF_POSITION + 1] / w - vy
-                pz = lf[LF_POSITION + 2] / w - vz
-                dist = _F1 / np.sqrt(px * px + py * py + pz * pz)
-                px = px * dist
-                py = py * dist
-                pz = pz * dist
-            has_scale = False
-            scale = _F1
-            if lights_i[li, LI_SPOT]:
-                sd = -(px * lf[LF_SPOT_DIR] + py * lf[LF_SPOT_DIR + 1] + pz * lf[LF_SPOT_DIR + 2])
-                if sd > lf[LF_COS_CUT]:
-                    scale = np.power(sd, lf[LF_SPOT_EXP])
-                else:
-                    scale = _F0
-                has_scale = True
-            if lights_i[li, LI_ATTEN]:
-                d = _F1 / dist
-                att = _F1 / (lf[LF_ATTEN] + lf[LF_ATTEN + 1] * d + lf[LF_ATTEN + 2] * d * d)
-                scale = att if not has_scale else att * scale
-                has_scale = True
-            if flags[LG_LOCAL_VIEWER]:
-                hx = px - ex
-                hy = py - ey
-                hz = pz - ez
-                r = _F1 / np.sqrt(hx * hx + hy * hy + hz * hz)
-                hx = hx * r
-                hy = hy * r
-                hz = hz * r
-            elif lights_i[li, LI_DIRECTIONAL]:
-                hx = lf[LF_HALF]
-                hy = lf[LF_HALF + 1]
-                hz = lf[LF_HALF + 2]
-            else:
-                hx = px + _F0
-                hy = py + _F0
-                hz = pz + _F1
-                r = _F1 / np.sqrt(hx * hx + hy * hy + hz * hz)
-                hx = hx * r
-                hy = hy * r
-                hz = hz * r
-            ndl = sign * (nx * px + ny * py + nz * pz)
-            ndh = sign * (nx * hx + ny * hy + nz * hz)
-            diff = _maximum(ndl, _F0)
-            spec = np.power(_maximum(ndh, _F0), shin) if ndl > _F0 else _F0
-            for c in range(3):
-                am = rec[i, R_COLOR + c] if flags[tb + 1] else mats[side, MF_AMBIENT + c]
-                dm = rec[i, R_COLOR + c] if flags[tb + 2] else mats[side, MF_DIFFUSE + c]
-                sm = rec[i, R_COLOR + c] if flags[tb + 3] else mats[side, MF_SPECULAR + c]
-                amb = am * lf[LF_AMBIENT + c]
-                dif = diff * (dm * lf[LF_DIFFUSE + c])
-                spt = spec * (sm * lf[LF_SPECULAR + c])
-                if has_scale:
-                    amb = amb * scale
-                    dif = dif * scale
-                    spt = spt * scale
-                if c == 0:
-                    p0 = p0 + (amb + dif)
-                    if separate:
-                        s0 = s0 + spt
-                    else:
-                        p0 = p0 + spt
-                elif c == 1:
-                    p1 = p1 + (amb + dif)
-                    if separate:
-                        s1 = s1 + spt
-                    else:
-                        p1 = p1 + spt
-                else:
-                    p2 = p2 + (amb + dif)
-                    if separate:
-                        s2 = s2 + spt
-                    else:
-                        p2 = p2 + spt
-        dst[i, 0] = _lit_clamp(p0)
-        dst[i, 1] = _lit_clamp(p1)
-        dst[i, 2] = _lit_clamp(p2)
-        dst[i, 3] = _lit_clamp(alpha)
-        if separate:
-            dst[i, 4] = _lit_clamp(s0)
-            dst[i, 5] = _lit_clamp(s1)
-            dst[i, 6] = _lit_clamp(s2)
+    # Per-face material: the vertex colour where colour material tracks it.
+    tb = LG_TRACK + 4 * side
+    p0 = _F0
+    p1 = _F0
+    p2 = _F0
+    s0 = _F0
+    s1 = _F0
+    s2 = _F0
+    for c in range(3):
+        cc = c0 if c == 0 else (c1 if c == 1 else c2)
+        em = cc if flags[tb] else mats[side, MF_EMISSION + c]
+        am = cc if flags[tb + 1] else mats[side, MF_AMBIENT + c]
+        v = em + am * model_ambient[c]
+        if c == 0:
+            p0 = v
+        elif c == 1:
+            p1 = v
         else:
-            dst[i, 4] = _F0                  # SINGLE_COLOR: the secondary colour is 0
-            dst[i, 5] = _F0
-            dst[i, 6] = _F0
-        dst[i, 7] = _F1
+            p2 = v
+    alpha = c3 if flags[tb + 2] else mats[side, MF_DIFFUSE + 3]
+    shin = mats[side, MF_SHININESS]
+    sign = _F1 if side == 0 else np.float32(-1.0)
+    for li in range(flags[LG_NLIGHTS]):
+        lf = lights_f[li]
+        # VP, its half vector and the attenuation x spot factor (_light_geometry).
+        if lights_i[li, LI_DIRECTIONAL]:
+            px = lf[LF_VP]
+            py = lf[LF_VP + 1]
+            pz = lf[LF_VP + 2]
+            dist = _F0
+        else:
+            w = lf[LF_POSITION + 3]
+            px = lf[LF_POSITION] / w - vx
+            py = lf[LF_POSITION + 1] / w - vy
+            pz = lf[LF_POSITION + 2] / w - vz
+            dist = _F1 / np.sqrt(px * px + py * py + pz * pz)
+            px = px * dist
+            py = py * dist
+            pz = pz * dist
+        has_scale = False
+        scale = _F1
+        if lights_i[li, LI_SPOT]:
+            sd = -(px * lf[LF_SPOT_DIR] + py * lf[LF_SPOT_DIR + 1] + pz * lf[LF_SPOT_DIR + 2])
+            if sd > lf[LF_COS_CUT]:
+                scale = np.power(sd, lf[LF_SPOT_EXP])
+            else:
+                scale = _F0
+            has_scale = True
+        if lights_i[li, LI_ATTEN]:
+            d = _F1 / dist
+            att = _F1 / (lf[LF_ATTEN] + lf[LF_ATTEN + 1] * d + lf[LF_ATTEN + 2] * d * d)
+            scale = att if not has_scale else att * scale
+            has_scale = True
+        if flags[LG_LOCAL_VIEWER]:
+            hx = px - ex
+            hy = py - ey
+            hz = pz - ez
+            r = _F1 / np.sqrt(hx * hx + hy * hy + hz * hz)
+            hx = hx * r
+            hy = hy * r
+            hz = hz * r
+        elif lights_i[li, LI_DIRECTIONAL]:
+            hx = lf[LF_HALF]
+            hy = lf[LF_HALF + 1]
+            hz = lf[LF_HALF + 2]
+        else:
+            hx = px + _F0
+            hy = py + _F0
+            hz = pz + _F1
+            r = _F1 / np.sqrt(hx * hx + hy * hy + hz * hz)
+            hx = hx * r
+            hy = hy * r
+            hz = hz * r
+        ndl = sign * (nx * px + ny * py + nz * pz)
+        ndh = sign * (nx * hx + ny * hy + nz * hz)
+        diff = _maximum(ndl, _F0)
+        spec = np.power(_maximum(ndh, _F0), shin) if ndl > _F0 else _F0
+        for c in range(3):
+            cc = c0 if c == 0 else (c1 if c == 1 else c2)
+            am = cc if flags[tb + 1] else mats[side, MF_AMBIENT + c]
+            dm = cc if flags[tb + 2] else mats[side, MF_DIFFUSE + c]
+            sm = cc if flags[tb + 3] else mats[side, MF_SPECULAR + c]
+            amb = am * lf[LF_AMBIENT + c]
+            dif = diff * (dm * lf[LF_DIFFUSE + c])
+            spt = spec * (sm * lf[LF_SPECULAR + c])
+            if has_scale:
+                amb = amb * scale
+                dif = dif * scale
+                spt = spt * scale
+            if c == 0:
+                p0 = p0 + (amb + dif)
+                if separate:
+                    s0 = s0 + spt
+                else:
+                    p0 = p0 + spt
+            elif c == 1:
+                p1 = p1 + (amb + dif)
+                if separate:
+                    s1 = s1 + spt
+                else:
+                    p1 = p1 + spt
+            else:
+                p2 = p2 + (amb + dif)
+                if separate:
+                    s2 = s2 + spt
+                else:
+                    p2 = p2 + spt
+    if not separate:
+        return (_lit_clamp(p0), _lit_clamp(p1), _lit_clamp(p2), _lit_clamp(alpha),
+                _F0, _F0, _F0)             # SINGLE_COLOR: the secondary colour is 0
+    return (_lit_clamp(p0), _lit_clamp(p1), _lit_clamp(p2), _lit_clamp(alpha),
+            _lit_clamp(s0), _lit_clamp(s1), _lit_clamp(s2))
 
 
 @njit(cache=True, error_model="numpy")
@@ -431,12 +454,17 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
     clip = np.empty((n, 4), np.float64)
     transform(pos, mv, proj, eye, clip)
     nu = unit_cols.shape[0]
-    attrs = np.empty((n, V_TEX0 + 4 * nu), np.float32)
+    per_fragment = flags[LG_ON] != 0 and flags[LG_PER_FRAGMENT] != 0
+    attrs = np.empty((n, V_TEX0 + 4 * nu + (LIGHTING_WIDTH if per_fragment else 0)), np.float32)
     two = flags[LG_ON] != 0 and flags[LG_TWO_SIDE] != 0
     back = np.empty((n if two else 0, 8), np.float32)
     if flags[LG_ON]:
+        # Lit per vertex even when lit per fragment too: points' raster colours
+        # and pixel rectangles take the vertex colour (spec 2.13).
         _light_pass(lighter)(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient,
                              flags, attrs, back)
+        if per_fragment:
+            lighting_varyings(rec, eye, nm, rescale, flags, V_TEX0 + 4 * nu, attrs, back)
     for i in range(n):
         if not flags[LG_ON]:
             # Lighting off: the current colours, clamped (spec 2.14.6).
@@ -452,6 +480,29 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
             texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats,
                       nm3, flags, rescale64, attrs)
     return clip, attrs, back
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def lighting_varyings(rec, eye, nm, rescale, flags, c0, attrs, back):
+    """The varyings per-fragment lighting interpolates (kernels/perpixel.py), from
+    column ``c0``: eye position (x, y, z, 1), eye normal (as per-vertex lighting
+    sees it), the current colour.  Under two-sided lighting the back rows'
+    secondary alpha is -1: the triangle stage swaps them in for back faces,
+    which tells the fragment its facing."""
+    two = back.shape[0] == rec.shape[0]
+    for i in range(rec.shape[0]):
+        nx, ny, nz = _normal32(rec, i, nm, flags, rescale)
+        attrs[i, c0] = np.float32(eye[i, 0])
+        attrs[i, c0 + 1] = np.float32(eye[i, 1])
+        attrs[i, c0 + 2] = np.float32(eye[i, 2])
+        attrs[i, c0 + 3] = _F1
+        attrs[i, c0 + 4] = nx
+        attrs[i, c0 + 5] = ny
+        attrs[i, c0 + 6] = nz
+        for c in range(4):
+            attrs[i, c0 + 7 + c] = rec[i, R_COLOR + c]
+        if two:
+            back[i, 7] = np.float32(-1.0)
 
 
 @njit(cache=True, error_model="numpy")
