@@ -259,6 +259,118 @@ draw_mesh(teapot.positions, teapot.texcoords, colours, teapot.triangles)
 ctx.save("bump_objects.png")
 ''')
 
+BUMP_PER_PIXEL = Figure(
+    name="bump_per_pixel",
+    title="DOT3 against per-pixel lighting: the orange",
+    panels=("height map: turbulence pits", "its normal map, (n + 1) / 2 as RGB",
+            "DOT3: N . L per pixel, L per vertex", "per-pixel lighting with the normal map"),
+    columns=2,
+    mesa="the last panel uses GL_TEXGL_per_fragment_lighting, a texgl extension Mesa does not have",
+    text='''
+The orange of the previous figure, with what it is made of.  Top: the
+height map (turbulence evaluated on the sphere at each texel) and the normal
+map `texgl.bump.normal_map` computes from it by central differences.
+Bottom left: the DOT3 recipe.  The texture combiner takes the dot product
+of the normal map with the light vector, which is computed per vertex in
+each vertex's tangent frame and interpolated as a colour.  That is the
+diffuse term only, with no specular and no attenuation; the light vector is
+not renormalised, and the base colour is modulated in afterwards.
+
+Bottom right: texgl's per-pixel lighting, `glEnable(GL_PER_FRAGMENT_LIGHTING_TEXGL)`.
+Every fragment evaluates the whole lighting equation of spec 2.14 with the
+interpolated, normalised normal: here one directional light, a white
+specular highlight of shininess 40 on the peel, and the ambient term.  The
+normal map is bound to unit 1 with the environment mode `GL_NORMAL_MAP_TEXGL`:
+its texel turns the normal in the tangent frame of (s, t), which is built per
+pixel from the screen-space derivatives of the position and of (s, t).  No
+per-vertex tangents are needed.  The peel texture on unit 0 modulates the lit
+colour as usual.
+''',
+    code='''
+import numpy as np
+import texgl
+from texgl import bump, procedural
+from texgl.GL import *
+from texgl.GLU import *
+
+S = 256                                   # panel size in pixels
+ctx = texgl.Context(2 * S, 2 * S)
+glClearColor(0.12, 0.1, 0.16, 1)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glEnable(GL_DEPTH_TEST)
+''' + _DOT3_UNITS + '''
+light_eye = np.array([-0.55, 0.6, 0.75])                  # directional, towards the light
+turn = np.eye(3)
+
+# Orange-peel pits on the sphere point of each texel (gluSphere's mapping), as before.
+s, t = np.meshgrid((np.arange(128) + 0.5) / 128, (np.arange(64) + 0.5) / 64)
+theta, phi = 2 * np.pi * (1 - s), np.pi * (1 - t)
+p = 13 * np.stack([np.sin(theta) * np.sin(phi), np.cos(theta) * np.sin(phi), np.cos(phi)])
+pits = 1 - procedural.turbulence(*p, octaves=2, seed=9)
+peel = np.stack([0.7 + 0.3 * pits, 0.3 + 0.3 * pits, 0.02 + 0.08 * pits], -1)
+normals = bump.normal_map(pits, strength=1.5, wrap=(True, False))
+peel_tex = texture2d((255 * peel).round().astype(np.uint8))
+normal_tex = texture2d(normals)
+orange = bump.quadric_mesh("sphere", 1.0, 48, 24)
+
+def panel(col, row):
+    glViewport(col * S, (1 - row) * S, S, S)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    glOrtho(-1.15, 1.15, -1.15, 1.15, -10, 10)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+
+def image(col, row, rgb):
+    # A 128 x 64 map zoomed to the panel's width, centred in it.
+    glWindowPos2i(col * S, (1 - row) * S + S // 4)
+    glPixelZoom(S / 128, S / 128)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glDrawPixels(128, 64, GL_RGB, GL_UNSIGNED_BYTE, np.ascontiguousarray(rgb))
+    glPixelZoom(1, 1)
+
+grey = (255 * pits).round().astype(np.uint8)
+image(0, 0, np.stack([grey] * 3, -1))
+image(1, 0, normals)
+
+# DOT3: the light vector in each vertex's tangent frame, as a colour.
+colours = bump.light_to_tangent_space(orange.positions, orange.frames, (*(turn.T @ light_eye), 0))
+dot3_units(normal_tex, peel_tex)
+panel(0, 1)
+glRotatef(-90, 1, 0, 0)
+colours = bump.light_to_tangent_space(
+    orange.positions, orange.frames,
+    (*(np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]]).T @ light_eye), 0))
+draw_mesh(orange.positions, orange.texcoords, colours, orange.triangles)
+
+# Per-pixel lighting: unit 0 the peel (MODULATE), unit 1 the normal map.
+glActiveTexture(GL_TEXTURE0)
+glBindTexture(GL_TEXTURE_2D, peel_tex)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+glActiveTexture(GL_TEXTURE1)
+glBindTexture(GL_TEXTURE_2D, normal_tex)
+glEnable(GL_TEXTURE_2D)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_NORMAL_MAP_TEXGL)
+glActiveTexture(GL_TEXTURE0)
+panel(1, 1)
+glLightfv(GL_LIGHT0, GL_POSITION, (*light_eye, 0))        # given in eye space
+glLightfv(GL_LIGHT0, GL_DIFFUSE, (1, 1, 1, 1))
+glLightfv(GL_LIGHT0, GL_SPECULAR, (0.6, 0.6, 0.6, 1))
+glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.25, 0.25, 0.25, 1))
+glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (1, 1, 1, 1))
+glMaterialfv(GL_FRONT, GL_SPECULAR, (1, 1, 1, 1))
+glMaterialf(GL_FRONT, GL_SHININESS, 40)
+glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR)
+glEnable(GL_LIGHTING)
+glEnable(GL_LIGHT0)
+glEnable(GL_PER_FRAGMENT_LIGHTING_TEXGL)
+glRotatef(-90, 1, 0, 0)
+draw_mesh(orange.positions, orange.texcoords, None, orange.triangles, orange.normals)
+
+ctx.save("bump_per_pixel.png")
+''')
+
+
 CHAPTER = Chapter(
     key="bump",
     title="Bump mapping",
@@ -267,7 +379,8 @@ Fixed-function GL has no per-pixel lighting, but since GL 1.3 its texture
 combiners can compute a dot product per pixel, and that is enough for the
 diffuse term of a bumpy surface: the "DOT3" bump mapping of the early 2000s.
 `texgl.bump` prepares the data (normal maps, tangent frames, light vectors);
-the drawing is plain GL.
+the drawing is plain GL.  The last figure sets it beside texgl's per-pixel
+lighting extension, which evaluates the whole lighting equation per fragment.
 """,
-    figures=(BUMP_WALL, BUMP_OBJECTS),
+    figures=(BUMP_WALL, BUMP_OBJECTS, BUMP_PER_PIXEL),
 )

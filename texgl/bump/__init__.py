@@ -15,6 +15,11 @@ it returns are drawn with ordinary GL calls, on texgl or on any GL 1.3+:
    term per pixel; a second unit modulates it with the base texture.
    :func:`normalization_cube_map` renormalises an interpolated vector.
 
+On texgl the normal map can instead feed per-pixel lighting (texgl's
+GL_PER_FRAGMENT_LIGHTING_TEXGL, with the map on a unit in the
+GL_NORMAL_MAP_TEXGL mode): the whole lighting equation per fragment, with
+the tangent frame built per pixel, no per-vertex frames or colours needed.
+
 Image arrays follow glTexImage's row order (row 0 is t = 0).  See
 docs/procedural_and_bump.md for the formulas and the GL setup.
 
