@@ -276,3 +276,10 @@ def test_pythonic_lighting_errors_name_the_choices(call, error, text):
     r = api.Renderer(8, 8)
     with pytest.raises(error, match=text):
         call(r)
+
+
+def test_the_extensions_are_listed():
+    texgl.Context(8, 8)
+    names = glGetString(GL_EXTENSIONS).split()
+    assert b"GL_TEXGL_per_fragment_lighting" in names or "GL_TEXGL_per_fragment_lighting" in names
+    assert b"GL_TEXGL_procedural_texture" in names or "GL_TEXGL_procedural_texture" in names

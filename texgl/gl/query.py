@@ -27,6 +27,8 @@ EXTENSIONS = " ".join(sorted({
     "GL_EXT_separate_specular_color", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
     # Buffer objects (spec 2.9) without mapping: glMapBuffer raises NotImplementedError.
     "GL_ARB_vertex_buffer_object",
+    # texgl's own (docs/procedural_and_bump.md): procedural textures and per-pixel lighting.
+    "GL_TEXGL_procedural_texture", "GL_TEXGL_per_fragment_lighting",
 }))
 _STRINGS = {int(K.GL_VENDOR): VENDOR, int(K.GL_RENDERER): RENDERER,
             int(K.GL_VERSION): VERSION, int(K.GL_EXTENSIONS): EXTENSIONS}
