@@ -29,6 +29,7 @@ _CAPS = {
     K.GL_LIGHTING: ("lighting", "enabled"),
     K.GL_COLOR_MATERIAL: ("lighting", "color_material"),
     K.GL_COLOR_SUM: ("lighting", "color_sum"),
+    K.GL_COLOR_LOGIC_OP: ("fragment", "color_logic_op"),
     # texgl's extension: the lighting equation per fragment (kernels/perpixel.py).
     K.GL_PER_FRAGMENT_LIGHTING_TEXGL: ("lighting", "per_fragment"),
 }
@@ -56,7 +57,7 @@ _TEXTURE_CAPS = {
 # and queryable (glIsEnabled, glPushAttrib) so programs run; see README "Status".
 _STORED_CAPS = [
     K.GL_LINE_STIPPLE, K.GL_POLYGON_STIPPLE,
-    K.GL_COLOR_LOGIC_OP, K.GL_INDEX_LOGIC_OP,
+    K.GL_INDEX_LOGIC_OP,
     K.GL_MULTISAMPLE, K.GL_SAMPLE_ALPHA_TO_COVERAGE, K.GL_SAMPLE_ALPHA_TO_ONE,
     K.GL_SAMPLE_COVERAGE,
 ]

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..pipeline.modes import LogicOp
 from . import _context as C
 from ._arrays import pad_params
 from . import _decode as D
@@ -121,6 +122,16 @@ def glBlendEquationSeparate(modeRGB, modeAlpha, _op="glBlendEquationSeparate"):
         return C.invalid_enum(_op, *args)
     fr = _fragment()
     fr.blend_eq_rgb, fr.blend_eq_alpha = eq
+
+
+def glLogicOp(opcode):
+    """The logic operation of GL_COLOR_LOGIC_OP (spec 4.1.10): GL_CLEAR .. GL_SET."""
+    if not C.outside_begin_end("glLogicOp", (opcode,)):
+        return
+    code = int(opcode) - int(K.GL_CLEAR)
+    if not 0 <= code <= 15:
+        return C.invalid_enum("glLogicOp", opcode, hint="not one of GL_CLEAR .. GL_SET")
+    _fragment().logic_op = LogicOp(code)
 
 
 glBlendEquationEXT = glBlendEquation
@@ -301,6 +312,7 @@ getters({
     K.GL_BLEND_EQUATION: lambda st: D.BLEND_EQUATION_ENUM[st.fragment.blend_eq_rgb],
     K.GL_BLEND_EQUATION_ALPHA: lambda st: D.BLEND_EQUATION_ENUM[st.fragment.blend_eq_alpha],
     K.GL_BLEND_COLOR: lambda st: tuple(st.fragment.blend_color),
+    K.GL_LOGIC_OP_MODE: lambda st: int(K.GL_CLEAR) + int(st.fragment.logic_op),
     K.GL_COLOR_WRITEMASK: lambda st: tuple(st.fragment.color_mask),
     K.GL_COLOR_CLEAR_VALUE: lambda st: tuple(st.fragment.clear_color),
     K.GL_FOG_MODE: lambda st: D.FOG_MODE_ENUM[st.fog.mode],

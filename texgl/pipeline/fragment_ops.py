@@ -47,7 +47,7 @@ import numpy as np
 from texgl.pipeline.framebuffer import Framebuffer
 from texgl.pipeline.kernels import fragment as _k
 from texgl.pipeline.kernels import layout as L
-from texgl.pipeline.modes import BlendEquation, BlendFactor, CompareFunc
+from texgl.pipeline.modes import BlendEquation, BlendFactor, CompareFunc, LogicOp
 
 __all__ = [
     "StencilOp",
@@ -147,6 +147,8 @@ class FragmentOpsParams:
     blend : BlendParams or None
     color_mask : 4 bools
         glColorMask.
+    logic_op : LogicOp or None
+        GL_COLOR_LOGIC_OP's operation (spec 4.1.10); it replaces blending.
     """
 
     scissor: tuple | None = None
@@ -156,6 +158,7 @@ class FragmentOpsParams:
     depth_mask: bool = True
     blend: BlendParams | None = None
     color_mask: tuple = (True, True, True, True)
+    logic_op: LogicOp | None = None
 
 
 def _clamp01(v: float) -> float:
@@ -204,6 +207,11 @@ def pack_fragment_ops(params: FragmentOpsParams, ints: np.ndarray, floats: np.nd
         # Fixed-point buffer: softpipe blends with the clamped blend colour.
         floats[L.F_BLEND_COLOR:L.F_BLEND_COLOR + 4] = [_clamp01(c) for c in bl.color]
     ints[L.S_COLOR_MASK] = sum(1 << i for i in range(4) if params.color_mask[i])
+    if params.logic_op is not None:
+        # Spec 4.1.10: with a logic op enabled, blending is off.
+        ints[L.S_BLEND_ON] = 0
+        ints[L.S_LOGIC_ON] = 1
+        ints[L.S_LOGIC_OP] = int(LogicOp(params.logic_op))
     # Stencil and depth may run before texturing unless an alpha test can
     # still discard the fragment (texturing changes neither, spec 4.1).
     ints[L.S_EARLY] = 1 if EARLY_TESTS and params.alpha_test is None else 0

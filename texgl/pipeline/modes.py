@@ -92,6 +92,27 @@ class BlendEquation(IntEnum):
     MAX = 4
 
 
+class LogicOp(IntEnum):
+    """glLogicOp operations (spec 4.1.10, table 4.3): the GL enum minus GL_CLEAR."""
+
+    CLEAR = 0
+    AND = 1
+    AND_REVERSE = 2
+    COPY = 3
+    AND_INVERTED = 4
+    NOOP = 5
+    XOR = 6
+    OR = 7
+    NOR = 8
+    EQUIV = 9
+    INVERT = 10
+    OR_REVERSE = 11
+    COPY_INVERTED = 12
+    OR_INVERTED = 13
+    NAND = 14
+    SET = 15
+
+
 class FogMode(IntEnum):
     """glFog GL_FOG_MODE values (spec 3.10)."""
 

@@ -314,7 +314,8 @@ def _texturing(scene) -> bool:
 
 
 def _blending(scene) -> bool:
-    return bool((scene.state_i[:scene.n_states, L.S_BLEND_ON] != 0).any())
+    rows = scene.state_i[:scene.n_states]
+    return bool(((rows[:, L.S_BLEND_ON] != 0) | (rows[:, L.S_LOGIC_ON] != 0)).any())
 
 
 def _anisotropy(scene) -> bool:

@@ -103,6 +103,83 @@ def blend_equations(GL, GLU):
     GL.glBlendEquation(GL.GL_FUNC_ADD)
 
 
+_LOGIC_OPS = ("CLEAR", "AND", "AND_REVERSE", "COPY", "AND_INVERTED", "NOOP", "XOR", "OR",
+              "NOR", "EQUIV", "INVERT", "OR_REVERSE", "COPY_INVERTED", "OR_INVERTED", "NAND",
+              "SET")
+# Constant colours: a logic op turns a one-code difference into many bits, so the
+# scenes use flat colours (exact codes) rather than interpolated ones.
+_STRIPES = ((0.9, 0.1, 0.5, 1.0), (0.2, 0.7, 0.3, 0.6), (0.5, 0.5, 1.0, 0.2),
+            (1.0, 0.8, 0.0, 0.9), (0.0, 0.3, 0.6, 0.4), (0.6, 0.0, 0.9, 0.8))
+_LOGIC_SRC = ((1.0, 0.2, 0.2, 0.25), (0.2, 1.0, 0.3, 0.5), (0.3, 0.3, 1.0, 0.75),
+              (0.8, 0.6, 0.4, 1.0))
+
+
+def _logic_background(GL, w, h):
+    """Vertical stripes of constant colours crossed by horizontal ones (exact codes)."""
+    n = len(_STRIPES)
+    for i, c in enumerate(_STRIPES):
+        GL.glColor4f(*c)
+        GL.glRectf(w * i / n, 0, w * (i + 1) / n, h)
+    GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+    GL.glLogicOp(GL.GL_XOR)
+    for i in range(0, 8, 2):
+        GL.glColor4f(*_STRIPES[i % n])
+        GL.glRectf(0, h * i / 8, w, h * (i + 1) / 8)
+    GL.glDisable(GL.GL_COLOR_LOGIC_OP)
+
+
+def _logic_quad(GL, x0, y0, x1, y1):
+    """Four flat quadrants of the cell, one source colour each."""
+    xm, ym = (x0 + x1) / 2, (y0 + y1) / 2
+    for c, (a, b, cx, d) in zip(_LOGIC_SRC, ((x0, y0, xm, ym), (xm, y0, x1, ym),
+                                             (x0, ym, xm, y1), (xm, ym, x1, y1))):
+        GL.glColor4f(*c)
+        GL.glRectf(a, b, cx, d)
+
+
+@scene(96, 96, tags=("logic_op",))
+def logic_op_all(GL, GLU):
+    """glLogicOp with all 16 operations (spec 4.1.10) over striped colours, one per cell."""
+    ortho(GL, 96, 96)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _logic_background(GL, 96, 96)
+    GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+    for i, name in enumerate(_LOGIC_OPS):
+        GL.glLogicOp(getattr(GL, "GL_" + name))
+        x0, y0 = 24 * (i % 4) + 2, 24 * (i // 4) + 2
+        _logic_quad(GL, x0, y0, x0 + 20, y0 + 20)
+    GL.glDisable(GL.GL_COLOR_LOGIC_OP)
+
+
+@scene(96, 64, tags=("logic_op", "blend", "color_mask"))
+def logic_op_over_blending_and_mask(GL, GLU):
+    """XOR and INVERT win over enabled blending; the colour mask still applies; XOR twice undoes."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.2, 0.4, 0.6, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _logic_background(GL, 96, 64)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_ONE, GL.GL_ONE)
+    GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+    GL.glLogicOp(GL.GL_XOR)
+    _logic_quad(GL, 4, 4, 44, 60)
+    GL.glColorMask(True, False, True, True)
+    GL.glLogicOp(GL.GL_INVERT)
+    _logic_quad(GL, 52, 4, 92, 60)
+    GL.glColorMask(True, True, True, True)
+    GL.glLogicOp(GL.GL_XOR)
+    _logic_quad(GL, 24, 20, 72, 44)          # XOR twice: the middle comes back
+    _logic_quad(GL, 24, 20, 72, 44)
+    GL.glDisable(GL.GL_COLOR_LOGIC_OP)
+    GL.glDisable(GL.GL_BLEND)
+    # Smooth colours through a logic op: COPY writes them as they are.
+    GL.glEnable(GL.GL_COLOR_LOGIC_OP)
+    GL.glLogicOp(GL.GL_COPY)
+    _src_quad(GL, 76, 44, 92, 60)
+    GL.glDisable(GL.GL_COLOR_LOGIC_OP)
+
+
 @scene(128, 64, tags=("alpha_test", "texture"))
 def alpha_func_all(GL, GLU):
     """glAlphaFunc with all eight functions on a stepped-alpha texture (ref 0.4; 1.0 for EQUAL/NOTEQUAL)."""

@@ -32,6 +32,7 @@ def fragment_ops_params(st) -> FragmentOpsParams:
                           fr.blend_dst_alpha, fr.blend_eq_rgb, fr.blend_eq_alpha,
                           tuple(fr.blend_color)) if fr.blend else None,
         color_mask=_written_channels(fr),
+        logic_op=fr.logic_op if fr.color_logic_op else None,
     )
 
 

@@ -12,7 +12,7 @@ import array
 import numpy as np
 
 from ..pipeline.modes import (
-    BlendEquation, BlendFactor, CompareFunc, Face, FogMode, PolygonMode, Primitive,
+    BlendEquation, BlendFactor, CompareFunc, Face, FogMode, LogicOp, PolygonMode, Primitive,
     ShadeModel, TextureTarget, Winding,
 )
 from ..pipeline.pixel_transfer import PixelStore
@@ -140,6 +140,8 @@ class FragmentState(Versioned):
         self.blend_eq_rgb = BlendEquation.ADD
         self.blend_eq_alpha = BlendEquation.ADD
         self.blend_color = (0.0, 0.0, 0.0, 0.0)
+        self.color_logic_op = False             # GL_COLOR_LOGIC_OP (spec 4.1.10)
+        self.logic_op = LogicOp.COPY
         self.color_mask = (True, True, True, True)
         self.dither = True
         self.clear_color = (0.0, 0.0, 0.0, 0.0)

@@ -96,7 +96,9 @@ S_LIGHT_COLUMN = S_LIGHTING + 1
 S_NORMAL_MAP = S_LIGHTING + 2                  # unit whose texel is a tangent-space normal, or -1
 S_LFLAGS = S_LIGHTING + 3                      # kernels/vertex.py LG_* flags (LFLAGS)
 S_LIGHTS_I = S_LFLAGS + 17                     # MAX_LIGHTS x LIGHT_I
-N_STATE_I = S_LIGHTS_I + MAX_LIGHTS * 3
+S_LOGIC_ON = S_LIGHTS_I + MAX_LIGHTS * 3       # 1: GL_COLOR_LOGIC_OP (blending is then off)
+S_LOGIC_OP = S_LOGIC_ON + 1                    # modes.LogicOp
+N_STATE_I = S_LOGIC_OP + 1
 
 # float row
 F_ALPHA_REF = 0

@@ -56,7 +56,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
                      S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
-                     U_PROCEDURAL, S_LIGHTING, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
+                     U_PROCEDURAL, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
 from .perpixel import LIGHT_FRAGMENTS, lighting_address
@@ -348,7 +348,7 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
     cmask = si[S_COLOR_MASK]
     if cmask == 0:
         return
-    if si[S_BLEND_ON] != 0:
+    if si[S_BLEND_ON] != 0 or si[S_LOGIC_ON] != 0:
         _blend(links[LINK_BLEND])(si, sfl, m, pos, col, alive, color, colorf, has_alpha)
         return
     if cmask == 15:
@@ -397,10 +397,72 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
         _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3)
 
 
+@njit(cache=True, inline="always")
+def _logic(op, s, d):
+    """Logic operation ``op`` (spec 4.1.10, table 4.3) on packed words."""
+    if op == 0:
+        return np.uint32(0)
+    if op == 1:
+        return s & d
+    if op == 2:
+        return s & ~d
+    if op == 3:
+        return s
+    if op == 4:
+        return ~s & d
+    if op == 5:
+        return d
+    if op == 6:
+        return s ^ d
+    if op == 7:
+        return s | d
+    if op == 8:
+        return ~(s | d)
+    if op == 9:
+        return ~(s ^ d)
+    if op == 10:
+        return ~d
+    if op == 11:
+        return s | ~d
+    if op == 12:
+        return ~s
+    if op == 13:
+        return ~s | d
+    if op == 14:
+        return ~(s & d)
+    return np.uint32(0xFFFFFFFF)
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _logic_op_batch(si, m, pos, col, alive, color, colorf, has_alpha):
+    """GL_COLOR_LOGIC_OP (spec 4.1.10) as softpipe's logicop_quad: source and the
+    float tile's destination to 8 bits (float_to_ubyte), the operation on the
+    bits, back to float; under the colour mask."""
+    op = si[S_LOGIC_OP]
+    wmask, keep, _, _, _, _ = _mask_words(si[S_COLOR_MASK])
+    for i in range(m):
+        if alive[i] == 0:
+            continue
+        px = pos[0, i]
+        py = pos[1, i]
+        s = _pack4(col[0, i], col[1, i], col[2, i], col[3, i])
+        d = _pack4(colorf[py, px, 0], colorf[py, px, 1], colorf[py, px, 2], colorf[py, px, 3])
+        r = (_logic(op, s, d) & wmask) | (d & keep)
+        if not has_alpha:
+            r |= np.uint32(0xFF000000)   # no alpha bits: alpha reads back as 1
+        color[py, px] = r
+        for k in range(4):
+            colorf[py, px, k] = _unpack(r, k)
+
+
 @njit(cache=True, error_model="numpy")
 def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
     """Blend the alive fragments' colours (clamped) with the float shadow
-    (spec 4.1.8, softpipe's float tile), under the colour mask (4.2.2)."""
+    (spec 4.1.8, softpipe's float tile), under the colour mask (4.2.2); or,
+    with GL_COLOR_LOGIC_OP, apply the logic operation instead (4.1.10)."""
+    if si[S_LOGIC_ON] != 0:
+        _logic_op_batch(si, m, pos, col, alive, color, colorf, has_alpha)
+        return
     cmask = si[S_COLOR_MASK]
     wmask, keep, m0, m1, m2, m3 = _mask_words(cmask)
     cr = sfl[F_BLEND_COLOR]
