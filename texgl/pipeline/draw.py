@@ -78,6 +78,9 @@ class DrawParams:
     n_units_total: int = 8
     lighting: object | None = None     # lighting.LightingParams; None: GL_LIGHTING off
     color_sum: bool = False            # add the secondary colour after texturing (spec 3.9)
+    # Polygon offset (spec 3.5.5): (factor, units in depth units, modes) with modes a
+    # set of PolygonMode whose GL_POLYGON_OFFSET_* is on; None when none is.
+    polygon_offset: tuple | None = None
     # Derived once per state (the state layer reuses a DrawParams until the
     # state changes; the matrices are filled in per draw):
     _backend: object = field(default=None, repr=False, compare=False)    # BackendState
@@ -182,7 +185,13 @@ def _static_constants(params: DrawParams) -> tuple:
         nplanes += len(params.clip_planes)
     rflags[PR.RF_NPLANES] = nplanes
     vp = np.asarray(params.viewport, np.float64)
-    dr = np.asarray(params.depth_range, np.float64)
+    dr = np.zeros(4, np.float64)
+    dr[PR.DR_NEAR:PR.DR_FAR + 1] = params.depth_range
+    if params.polygon_offset is not None:
+        factor, offset_units, offset_modes = params.polygon_offset
+        rflags[PR.RF_OFFSET] = sum(1 << int(m) for m in offset_modes)
+        dr[PR.DR_OFFSET_FACTOR] = factor
+        dr[PR.DR_OFFSET_UNITS] = offset_units
     params._static = (needs_normals, (lights_f, lights_i, mats, ambient, lflags), units, rflags,
                       vp, dr)
     return params._static

@@ -104,3 +104,67 @@ def depth_intersecting_perspective(GL, GLU):
         GL.glTexCoord2f(0, 1); GL.glVertex3f(-1.3, 0.9, 0.0)
         GL.glEnd()
         GL.glPopMatrix()
+
+
+def _offset_sphere_setup(GL, GLU):
+    GL.glClearColor(0.05, 0.05, 0.1, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, 1.0, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -4.0)
+    GL.glRotatef(25.0, 1.0, 0.0, 0.0)
+
+
+@scene(96, 96, tags=("depth", "polygon_offset", "polygon_mode"))
+def polygon_offset_hidden_line(GL, GLU):
+    """Hidden-line sphere: filled with glPolygonOffset(1, 1) behind, then its wireframe in front (spec 3.5.5)."""
+    _offset_sphere_setup(GL, GLU)
+    q = GLU.gluNewQuadric()
+    GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+    GL.glPolygonOffset(1.0, 1.0)
+    GL.glColor3f(0.2, 0.3, 0.6)
+    GLU.gluSphere(q, 1.2, 16, 10)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    GL.glColor3f(1.0, 0.9, 0.3)
+    GLU.gluSphere(q, 1.2, 16, 10)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+
+
+@scene(96, 64, tags=("depth", "polygon_offset"))
+def polygon_offset_factor_and_units(GL, GLU):
+    """Coplanar tilted quads decided by offset: factor -2, units -20 pull in front; +2 pushes behind; LINE mode offset."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glDepthFunc(GL.GL_LESS)
+
+    def tilted(x0, color):
+        # Depth runs 0.2 -> 0.8 across the quad: a steep slope in x.
+        GL.glColor3f(*color)
+        GL.glBegin(GL.GL_QUADS)
+        GL.glVertex3f(x0, 4, -0.2)
+        GL.glVertex3f(x0 + 28, 4, -0.8)
+        GL.glVertex3f(x0 + 28, 60, -0.8)
+        GL.glVertex3f(x0, 60, -0.2)
+        GL.glEnd()
+
+    for i, (factor, units) in enumerate(((-2.0, 0.0), (0.0, -20.0), (2.0, 0.0))):
+        x0 = 4 + 31 * i
+        tilted(x0, (0.8, 0.2, 0.2))
+        GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+        GL.glPolygonOffset(factor, units)
+        tilted(x0, (0.2, 0.8, 0.3))
+        GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+    # Lines of a polygon in LINE mode, offset towards the eye, over the filled quad.
+    GL.glEnable(GL.GL_POLYGON_OFFSET_LINE)
+    GL.glPolygonOffset(-1.0, -4.0)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    tilted(4, (1.0, 1.0, 0.0))
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)

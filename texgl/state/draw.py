@@ -11,7 +11,7 @@ import numpy as np
 from .. import config
 from ..pipeline import draw as pipeline_draw
 from ..pipeline.fragment_ops import BlendParams, FragmentOpsParams, StencilParams
-from ..pipeline.modes import Face, Primitive
+from ..pipeline.modes import Face, PolygonMode, Primitive
 from . import limits, versioned
 from .gl_state import pad_records
 from ..pipeline.vertex import VertexRecord
@@ -82,6 +82,7 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
     # Colour sum (spec 3.9): GL_COLOR_SUM, or lighting with a separate specular colour.
     color_sum = lt.color_sum or (lt.enabled and lt.separate_specular)
     return pipeline_draw.DrawParams(
+        polygon_offset=_polygon_offset(ra, ctx.depth_bits),
         modelview=tr.modelview.top,
         projection=tr.projection.top,
         viewport=tr.viewport,
@@ -102,6 +103,22 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         lighting=lighting,
         color_sum=color_sum,
     )
+
+
+def _polygon_offset(ra, depth_bits: int):
+    """(factor, units in depth, modes) of glPolygonOffset, or None (spec 3.5.5).
+
+    The units are scaled as softpipe scales them: 2 x its minimum resolvable
+    difference, 1e-7 for a depth buffer of more than 16 bits, 2e-5 otherwise
+    (sp_state_surface.c); with no depth buffer it is 0.
+    """
+    modes = {m for m, on in ((PolygonMode.POINT, ra.polygon_offset_point),
+                             (PolygonMode.LINE, ra.polygon_offset_line),
+                             (PolygonMode.FILL, ra.polygon_offset_fill)) if on}
+    if not modes:
+        return None
+    mrd = 0.0 if depth_bits == 0 else (1e-7 if depth_bits > 16 else 2e-5)
+    return (ra.polygon_offset_factor, ra.polygon_offset_units * mrd * 2.0, frozenset(modes))
 
 
 def _state_key(ctx) -> tuple:

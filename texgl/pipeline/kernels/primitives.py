@@ -42,7 +42,16 @@ RF_CW = 2             # glFrontFace(GL_CW)
 RF_MODE_FRONT = 3     # PolygonMode of front and back faces (POINT 0, LINE 1, FILL 2)
 RF_MODE_BACK = 4
 RF_NPLANES = 5        # all clip planes: the 6 of the view volume, then the user's
-RFLAGS = 6
+RF_OFFSET = 6         # polygon offset (spec 3.5.5) per polygon mode: bit POINT 1, LINE 2, FILL 4
+RFLAGS = 7
+
+# The depth-range array (float64 (4,)): glDepthRange's near and far, then polygon
+# offset's factor and its units already times softpipe's 2 x minimum resolvable
+# difference (pipeline/draw.py).
+DR_NEAR = 0
+DR_FAR = 1
+DR_OFFSET_FACTOR = 2
+DR_OFFSET_UNITS = 3
 
 _MODE_POINT = 0
 _MODE_LINE = 1
@@ -427,6 +436,34 @@ _clip_triangles = CLIP_TRIANGLES.call
 _clip_lines = CLIP_LINES.call
 
 
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _offset_depth(win, r, factor, units):
+    """Polygon offset (spec 3.5.5) of the triangle at rows r..r+2, as softpipe's
+    draw stage does it (draw_pipe_offset.c, float32): the maximum depth slope
+    |dz/dx|, |dz/dy| from the window-space edges v0 - v2, v1 - v2, times the
+    factor, plus the scaled units, added to each vertex's depth and clamped to
+    [0, 1] per vertex."""
+    f32 = np.float32
+    x0, y0, z0 = f32(win[r, 0]), f32(win[r, 1]), f32(win[r, 2])
+    x1, y1, z1 = f32(win[r + 1, 0]), f32(win[r + 1, 1]), f32(win[r + 1, 2])
+    x2, y2, z2 = f32(win[r + 2, 0]), f32(win[r + 2, 1]), f32(win[r + 2, 2])
+    ex = x0 - x2
+    ey = y0 - y2
+    ez = z0 - z2
+    fx = x1 - x2
+    fy = y1 - y2
+    fz = z1 - z2
+    inv_det = f32(1.0) / (ex * fy - ey * fx)
+    a = ey * fz - ez * fy
+    b = ez * fx - ex * fz
+    dzdx = abs(a * inv_det)
+    dzdy = abs(b * inv_det)
+    zoffset = f32(units) + max(dzdx, dzdy) * f32(factor)
+    for j, z in ((0, z0), (1, z1), (2, z2)):
+        v = z + zoffset
+        win[r + j, 2] = min(max(v, f32(0.0)), f32(1.0)) if v == v else f32(0.0)
+
+
 @njit(cache=True, error_model="numpy")
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
                    clipper):
@@ -477,10 +514,14 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
         elif cull == 3:
             k = False
         keep[t] = k
-    if two:
+    mf = rflags[RF_MODE_FRONT]
+    mb = rflags[RF_MODE_BACK]
+    offset = rflags[RF_OFFSET] != 0
+    if two or offset:
         # Two-sided lighting (spec 2.14.1): each triangle takes the front or back
-        # colours by its facing; corners are de-indexed first, then the back
-        # columns are dropped.
+        # colours by its facing; polygon offset moves each triangle's depth
+        # separately.  Corners are de-indexed first, then the back columns are
+        # dropped.
         win2 = np.empty((3 * m, 4), np.float64)
         out_attrs = np.empty((3 * m, base), np.float32)
         idx = np.empty((m, 3), np.int64)
@@ -492,16 +533,17 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
                     win2[r, q] = win[v, q]
                 for q in range(base):
                     out_attrs[r, q] = attrs2[v, q]
-                if not front[t]:
+                if two and not front[t]:
                     for q in range(8):
                         out_attrs[r, q] = attrs2[v, base + q]
                 idx[t, j] = r
+            if offset and (rflags[RF_OFFSET] >> (mf if front[t] else mb)) & 1:
+                _offset_depth(win2, 3 * t, depth_range[DR_OFFSET_FACTOR],
+                              depth_range[DR_OFFSET_UNITS])
         win = win2
         tris2 = idx
     else:
         out_attrs = attrs2
-    mf = rflags[RF_MODE_FRONT]
-    mb = rflags[RF_MODE_BACK]
     ngroups = 1 if mf == mb else 2
     # Count per group, then fill.
     nfill = 0
