@@ -114,7 +114,7 @@ PROGRAMS = {
     "redbook/drawf.py": M,
     "redbook/fog.py": M,
     "redbook/hello.py": M,
-    "redbook/lines.py": Program("feature", "line stipple (glLineStipple, GL_LINE_STIPPLE)"),
+    "redbook/lines.py": M,
     "redbook/movelight.py": M,
     "redbook/scene.py": M,
     "redbook/smooth.py": M,

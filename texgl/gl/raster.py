@@ -30,6 +30,16 @@ def glLineWidth(width):
     C.current().state.raster.line_width = w
 
 
+def glLineStipple(factor, pattern):
+    """The line stipple (spec 3.4.2): ``factor`` clamped to 1..256, the low 16 bits of
+    ``pattern``; used while GL_LINE_STIPPLE is enabled."""
+    if not C.outside_begin_end("glLineStipple", (factor, pattern)):
+        return
+    r = C.current().state.raster
+    r.line_stipple_factor = min(max(int(factor), 1), 256)
+    r.line_stipple_pattern = int(pattern) & 0xFFFF
+
+
 def glCullFace(mode):
     if not C.outside_begin_end("glCullFace", (mode,)):
         return
@@ -98,6 +108,8 @@ getters(_hint_getters)
 getters({
     K.GL_POINT_SIZE: lambda st: st.raster.point_size,
     K.GL_LINE_WIDTH: lambda st: st.raster.line_width,
+    K.GL_LINE_STIPPLE_PATTERN: lambda st: st.raster.line_stipple_pattern,
+    K.GL_LINE_STIPPLE_REPEAT: lambda st: st.raster.line_stipple_factor,
     K.GL_CULL_FACE_MODE: lambda st: D.FACE_ENUM[st.raster.cull_face],
     K.GL_FRONT_FACE: lambda st: D.WINDING_ENUM[st.raster.front_face],
     K.GL_POLYGON_MODE: lambda st: (D.POLYGON_MODE_ENUM[st.raster.polygon_mode[Face.FRONT]],

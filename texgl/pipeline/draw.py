@@ -81,6 +81,8 @@ class DrawParams:
     # Polygon offset (spec 3.5.5): (factor, units in depth units, modes) with modes a
     # set of PolygonMode whose GL_POLYGON_OFFSET_* is on; None when none is.
     polygon_offset: tuple | None = None
+    # Line stipple (spec 3.4.2): (factor, pattern), None when GL_LINE_STIPPLE is off.
+    line_stipple: tuple | None = None
     # Derived once per state (the state layer reuses a DrawParams until the
     # state changes; the matrices are filled in per draw):
     _backend: object = field(default=None, repr=False, compare=False)    # BackendState
@@ -184,6 +186,8 @@ def _static_constants(params: DrawParams) -> tuple:
     if params.clip_planes is not None:
         nplanes += len(params.clip_planes)
     rflags[PR.RF_NPLANES] = nplanes
+    if params.line_stipple is not None:
+        rflags[PR.RF_STIPPLE_FACTOR], rflags[PR.RF_STIPPLE_PATTERN] = params.line_stipple
     vp = np.asarray(params.viewport, np.float64)
     dr = np.zeros(4, np.float64)
     dr[PR.DR_NEAR:PR.DR_FAR + 1] = params.depth_range

@@ -498,3 +498,80 @@ def buffer_objects(GL, GLU):
         GL.glDisableClientState(cap)
     GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
     GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, 0)
+
+
+@scene(96, 96, tags=("line", "line_stipple"))
+def line_stipple_patterns(GL, GLU):
+    """glLineStipple (spec 3.4.2): patterns and factors on GL_LINES (reset per segment), a strip and a loop (counter carried on), smooth colours."""
+    ortho(GL, 96, 96)
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glEnable(GL.GL_LINE_STIPPLE)
+    GL.glShadeModel(GL.GL_SMOOTH)
+    for i, (factor, pattern) in enumerate(((1, 0x0101), (1, 0x00FF), (1, 0x1C47), (3, 0x1C47),
+                                           (2, 0xAAAA), (5, 0x0F0F))):
+        GL.glLineStipple(factor, pattern)
+        y = 90.5 - 6 * i
+        GL.glBegin(GL.GL_LINES)
+        GL.glColor3f(1.0, 0.3, 0.2)
+        GL.glVertex2f(2.5, y)
+        GL.glColor3f(0.2, 0.6, 1.0)
+        GL.glVertex2f(45.2, y)
+        GL.glColor3f(1.0, 1.0, 0.3)       # a second segment: the counter restarts
+        GL.glVertex2f(50.5, y)
+        GL.glVertex2f(93.8, y - 3)
+        GL.glEnd()
+    GL.glLineStipple(1, 0x3F07)
+    GL.glBegin(GL.GL_LINE_STRIP)          # the counter runs on across the strip's segments
+    # (No segment of a whole number of pixels: ceil(length) advances the counter,
+    # and float32 and float64 window coordinates round such a length apart.)
+    for j, (x, y) in enumerate(((4, 4), (30.3, 50), (50, 8.4), (70.2, 52), (92, 30.3))):
+        GL.glColor3f(0.3 + 0.15 * j, 1.0 - 0.15 * j, 0.5)
+        GL.glVertex2f(x + 0.5, y + 0.5)
+    GL.glEnd()
+    GL.glLineStipple(2, 0x33FF)
+    GL.glColor3f(0.9, 0.9, 0.9)
+    GL.glBegin(GL.GL_LINE_LOOP)
+    for x, y in ((10, 20), (40.3, 14), (35, 40.4), (12.2, 34)):
+        GL.glVertex2f(x + 0.5, y + 0.5)
+    GL.glEnd()
+    GL.glDisable(GL.GL_LINE_STIPPLE)
+
+
+@scene(96, 64, tags=("line", "line_stipple", "line_width", "clip"))
+def line_stipple_wide_and_clipped(GL, GLU):
+    """Stippled wide lines (glLineWidth 3, 5) and stippled lines clipped by the view volume in perspective."""
+    GL.glClearColor(0.05, 0.05, 0.1, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    ortho(GL, 96, 64)
+    GL.glEnable(GL.GL_LINE_STIPPLE)
+    GL.glLineStipple(1, 0x0F0F)
+    GL.glLineWidth(3.0)
+    GL.glColor3f(1.0, 0.5, 0.2)
+    GL.glBegin(GL.GL_LINES)
+    GL.glVertex2f(4.5, 56.5)
+    GL.glVertex2f(60.8, 44.5)
+    GL.glEnd()
+    GL.glLineWidth(5.0)
+    GL.glLineStipple(2, 0x1C47)
+    GL.glColor3f(0.3, 0.9, 0.4)
+    GL.glBegin(GL.GL_LINE_STRIP)
+    GL.glVertex2f(8.2, 36.5)
+    GL.glVertex2f(48.5, 30.5)
+    GL.glVertex2f(90.8, 40.5)
+    GL.glEnd()
+    GL.glLineWidth(1.0)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(50.0, 1.5, 1.0, 20.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, -1.0, -3.0)
+    GL.glLineStipple(1, 0x00FF)
+    GL.glColor3f(0.6, 0.7, 1.0)
+    GL.glBegin(GL.GL_LINES)
+    for x in (-3.0, -1.0, 1.0, 3.0):      # running far behind the eye's side planes
+        GL.glVertex3f(x, 0.0, 2.5)
+        GL.glVertex3f(x * 0.2, 0.0, -12.0)
+    GL.glEnd()
+    GL.glDisable(GL.GL_LINE_STIPPLE)

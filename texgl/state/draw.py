@@ -6,6 +6,8 @@ positions and attribute records.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from .. import config
@@ -83,6 +85,7 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
     color_sum = lt.color_sum or (lt.enabled and lt.separate_specular)
     return pipeline_draw.DrawParams(
         polygon_offset=_polygon_offset(ra, ctx.depth_bits),
+        line_stipple=_line_stipple(ra),
         modelview=tr.modelview.top,
         projection=tr.projection.top,
         viewport=tr.viewport,
@@ -103,6 +106,17 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         lighting=lighting,
         color_sum=color_sum,
     )
+
+
+def _line_stipple(ra):
+    """(factor, pattern) under GL_LINE_STIPPLE, else None (spec 3.4.2)."""
+    if not ra.line_stipple:
+        return None
+    if PolygonMode.LINE in ra.polygon_mode.values():
+        warnings.warn("texgl does not stipple the edges of polygons drawn in GL_LINE mode; "
+                      "GL_LINE_STIPPLE applies to line primitives only", RuntimeWarning,
+                      stacklevel=4)
+    return (ra.line_stipple_factor, ra.line_stipple_pattern)
 
 
 def _polygon_offset(ra, depth_bits: int):

@@ -97,6 +97,9 @@ class RasterState(Versioned):
     def __init__(self):
         self.point_size = 1.0
         self.line_width = 1.0
+        self.line_stipple = False                # GL_LINE_STIPPLE (spec 3.4.2)
+        self.line_stipple_factor = 1
+        self.line_stipple_pattern = 0xFFFF
         self.cull_face_enabled = False
         self.cull_face = Face.BACK
         self.front_face = Winding.CCW

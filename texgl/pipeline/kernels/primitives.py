@@ -43,7 +43,9 @@ RF_MODE_FRONT = 3     # PolygonMode of front and back faces (POINT 0, LINE 1, FI
 RF_MODE_BACK = 4
 RF_NPLANES = 5        # all clip planes: the 6 of the view volume, then the user's
 RF_OFFSET = 6         # polygon offset (spec 3.5.5) per polygon mode: bit POINT 1, LINE 2, FILL 4
-RFLAGS = 7
+RF_STIPPLE_FACTOR = 7   # glLineStipple's factor under GL_LINE_STIPPLE, 0: off (spec 3.4.2)
+RF_STIPPLE_PATTERN = 8  # its 16-bit pattern
+RFLAGS = 9
 
 # The depth-range array (float64 (4,)): glDepthRange's near and far, then polygon
 # offset's factor and its units already times softpipe's 2 x minimum resolvable
@@ -612,6 +614,109 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     return win, out_attrs, out_tris, out_lines, out_pts, runs
 
 
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _stipple_resets(modes, starts, total):
+    """Per assembled line: whether the stipple counter restarts there (spec 3.4.2:
+    every segment of GL_LINES, the first segment of a strip or loop)."""
+    reset = np.zeros(total, np.bool_)
+    r = 0
+    for i in range(modes.shape[0]):
+        for j in range(_line_count(modes[i], starts[i + 1] - starts[i])):
+            reset[r] = modes[i] == P_LINES or j == 0
+            r += 1
+    return reset
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs, out_lines,
+                  n0):
+    """One pass of :func:`stipple_lines`; with ``out_lines`` empty it only counts.
+    Returns (segments, new vertices)."""
+    f32 = np.float32
+    fill = out_lines.shape[0] > 0
+    k = attrs.shape[1]
+    counter = 0
+    nseg = 0
+    nv = 0
+    for s in range(lines.shape[0]):
+        a = lines[s, 0]
+        b = lines[s, 1]
+        x0, y0 = f32(win[a, 0]), f32(win[a, 1])
+        x1, y1 = f32(win[b, 0]), f32(win[b, 1])
+        length = max(abs(x1 - x0), abs(y1 - y0))
+        steps = int(np.ceil(length)) if np.isfinite(length) else 0
+        if reset[src[s]]:
+            counter = 0
+        state = False
+        start = f32(0.0)
+        for i in range(steps):
+            on = ((pattern >> (((counter + i) // factor) & 0xF)) & 1) != 0
+            if on != state:
+                if state:
+                    if start != f32(i):
+                        if fill:
+                            _stipple_segment(win, attrs, a, b, start / length, f32(i) / length,
+                                             out_win, out_attrs, out_lines, nseg, n0 + nv, k)
+                        nv += int(start > f32(0.0)) + 1
+                        nseg += 1
+                else:
+                    start = f32(i)
+                state = on
+        if state and start < length:
+            if fill:
+                _stipple_segment(win, attrs, a, b, start / length, f32(1.0), out_win, out_attrs,
+                                 out_lines, nseg, n0 + nv, k)
+            nv += int(start > f32(0.0))
+            nseg += 1
+        counter += steps
+    return nseg, nv
+
+
+@njit(cache=True, inline="always")
+def _stipple_segment(win, attrs, a, b, t0, t1, out_win, out_attrs, out_lines, seg, v, k):
+    """Emit the part t0..t1 of line a-b: end points at t in (0, 1) are new vertices,
+    interpolated linearly in window space (softpipe's screen_interp, float32)."""
+    ends = (a, b)
+    for e, t in ((0, t0), (1, t1)):
+        if (e == 0 and t > np.float32(0.0)) or (e == 1 and t < np.float32(1.0)):
+            for q in range(4):
+                w0 = np.float32(win[a, q])
+                out_win[v, q] = w0 + t * (np.float32(win[b, q]) - w0)
+            for q in range(k):
+                out_attrs[v, q] = attrs[a, q] + t * (attrs[b, q] - attrs[a, q])
+            out_lines[seg, e] = v + win.shape[0]
+            v += 1
+        else:
+            out_lines[seg, e] = ends[e]
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def stipple_lines(win, attrs, lines, src, reset, pattern, factor):
+    """Line stipple (spec 3.4.2) as softpipe's draw stage (draw_pipe_stipple.c) does it:
+    per window-space line of length L = max(|dx|, |dy|) the counter runs over
+    ceil(L) pixels, bit ((counter / factor) mod 16) of the pattern says on or
+    off, and each run of "on" becomes a line of its own (from i / L to j / L);
+    the counter carries on, by ceil(L), from line to line until a reset.  Returns the vertex pool grown by the new end
+    points, its attributes and the lines."""
+    empty_win = np.empty((0, 4), np.float64)
+    empty_attrs = np.empty((0, attrs.shape[1]), np.float32)
+    nseg, nv = _stipple_walk(win, attrs, lines, src, reset, pattern, factor, empty_win,
+                             empty_attrs, np.empty((0, 2), np.int64), 0)
+    out_win = np.empty((nv, 4), np.float64)
+    out_attrs = np.empty((nv, attrs.shape[1]), np.float32)
+    out_lines = np.empty((nseg, 2), np.int64)
+    if nseg:
+        _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs,
+                      out_lines, 0)
+    win2 = np.empty((win.shape[0] + nv, 4), np.float64)
+    win2[:win.shape[0]] = win
+    win2[win.shape[0]:] = out_win
+    attrs2 = np.empty((attrs.shape[0] + nv, attrs.shape[1]), np.float32)
+    attrs2[:attrs.shape[0]] = attrs
+    attrs2[attrs.shape[0]:] = out_attrs
+    return win2, attrs2, out_lines
+
+
 @njit(cache=True, error_model="numpy")
 def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper):
     """Lines of a batch to a window-space run (as triangle_stage; ``clipper``: :func:`clip_lines`)."""
@@ -619,8 +724,12 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     if rflags[RF_FLAT]:
         cols = np.arange(8)
         clip, attrs, lines = provoke(clip, attrs, lines, cols)
-    clip2, attrs2, lines2, _ = _clip_lines(clipper)(clip, attrs, lines, planes)
+    clip2, attrs2, lines2, src = _clip_lines(clipper)(clip, attrs, lines, planes)
     win = viewport(clip2, vp, depth_range)
+    if rflags[RF_STIPPLE_FACTOR] > 0:
+        reset = _stipple_resets(modes, starts, lines.shape[0])
+        win, attrs2, lines2 = stipple_lines(win, attrs2, lines2, src, reset,
+                                            rflags[RF_STIPPLE_PATTERN], rflags[RF_STIPPLE_FACTOR])
     runs = np.zeros((1, 3), np.int64)
     _runs(runs[0], np.int64(RUN_LINES), np.int64(0), lines2.shape[0])
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
