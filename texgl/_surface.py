@@ -42,6 +42,17 @@ _OUTPUT_NAMES = {"data", "params", "textures", "buffers", "equation", "v", "valu
 _REPORT = "docs/pyopengl_surface.md"
 
 
+
+def _output_value_error(op, message):
+    """A bad output argument (an array too small or read-only) as texgl's ValueError."""
+    from .errors import ArgumentValueError
+    return ArgumentValueError(op, "output", message=message)
+
+
+def _output_type_error(op, message):
+    from .errors import ArgumentTypeError
+    return ArgumentTypeError(op, "output", message=message)
+
 def as_8_bit(x, encoding: str = "utf-8") -> bytes:
     """PyOpenGL's ``as_8_bit``: str encoded, bytes as they are (its star-imports export it)."""
     if isinstance(x, bytes):
@@ -89,14 +100,34 @@ def _target_array(op: str, out):
         out = out._obj
     if isinstance(out, np.ndarray):
         if not out.flags.writeable:
-            raise ValueError(f"{op}: the output array is read-only")
+            raise _output_value_error(op, f"{op}: the output array is read-only")
         return out.reshape(-1) if out.flags.c_contiguous else None, out
     if isinstance(out, (ctypes.Array, ctypes._SimpleCData)):
         return np.ctypeslib.as_array((ctypes.c_ubyte * ctypes.sizeof(out)).from_buffer(out)), out
     if isinstance(out, ctypes._Pointer):
         return None, out
-    raise TypeError(f"{op}: the output argument must be a numpy array, a ctypes array or "
+    raise _output_type_error(op, f"{op}: the output argument must be a numpy array, a ctypes array or "
                     f"scalar, or ctypes.byref(...) of one, not {type(out).__name__}")
+
+
+def _check_room(op: str, out, n: int) -> None:
+    """Raise the error :func:`write_output` would for ``n`` values, without writing."""
+    if isinstance(out, list):
+        if len(out) < n:
+            raise _output_value_error(op, f"{op}: the output list has room for {len(out)} "
+                                      f"values, {n} needed")
+        return
+    flat, obj = _target_array(op, out)
+    if isinstance(obj, ctypes._Pointer):
+        return
+    if isinstance(obj, (ctypes.Array, ctypes._SimpleCData)):
+        elem = obj._type_ if isinstance(obj, ctypes.Array) else type(obj)
+        room = ctypes.sizeof(obj) // ctypes.sizeof(elem)
+    else:
+        room = obj.size
+    if room < n:
+        raise _output_value_error(op, f"{op}: the output array has room for {room} values, "
+                                  f"{n} needed")
 
 
 def write_output(op: str, out, value):
@@ -117,7 +148,7 @@ def write_output(op: str, out, value):
     if isinstance(out, list):
         vals = np.asarray(value).reshape(-1).tolist()
         if len(out) < len(vals):
-            raise ValueError(f"{op}: the output list has room for {len(out)} values, "
+            raise _output_value_error(op, f"{op}: the output list has room for {len(out)} values, "
                              f"{len(vals)} needed")
         out[:len(vals)] = vals
         return out
@@ -138,12 +169,12 @@ def write_output(op: str, out, value):
                                     shape=(n,))
     if dst is None:                     # a non-contiguous numpy array
         if obj.size < src.size:
-            raise ValueError(f"{op}: the output array has room for {obj.size} values, "
+            raise _output_value_error(op, f"{op}: the output array has room for {obj.size} values, "
                              f"{src.size} needed")
         obj.flat[:src.size] = src
         return out
     if dst.size < src.size:
-        raise ValueError(f"{op}: the output array has room for {dst.size} values, "
+        raise _output_value_error(op, f"{op}: the output array has room for {dst.size} values, "
                          f"{src.size} needed")
     dst[:src.size] = src.astype(dst.dtype, copy=False) if src.dtype != dst.dtype else src
     return out
@@ -189,6 +220,9 @@ def output_form(fn, name: str, argnames):
             out, args = args[-1], args[:-1]
         if out is None:
             return fn(*args, **kwargs)
+        if name.startswith("glGen") and args and isinstance(args[0], (int, np.integer)):
+            # glGen* changes state: a bad output must fail before any name is taken.
+            _check_room(name, out, int(args[0]))
         return write_output(name, out, fn(*args, **kwargs))
     params = [inspect.Parameter(a, inspect.Parameter.POSITIONAL_OR_KEYWORD) for a in argnames[:-1]]
     params.append(inspect.Parameter(argnames[-1], inspect.Parameter.POSITIONAL_OR_KEYWORD,

@@ -63,6 +63,10 @@ _STORED_CAPS = [
     K.GL_SAMPLE_COVERAGE,
 ]
 _STORED_CAPS = {int(c) for c in _STORED_CAPS}
+# Antialiasing softpipe draws (its aaline / aapoint stages) and texgl does not yet:
+# the state is kept (glPushAttrib, queries) and enabling warns.  (Polygon smoothing
+# softpipe does not draw either, so GL_POLYGON_SMOOTH does not warn.)
+_UNDRAWN_CAPS = {int(K.GL_POINT_SMOOTH), int(K.GL_LINE_SMOOTH)}
 
 # Texture coordinate generation switches of the active unit (spec 2.11.4): index s, t, r, q.
 _TEXGEN_CAPS = {int(K.GL_TEXTURE_GEN_S): 0, int(K.GL_TEXTURE_GEN_T): 1,
@@ -89,6 +93,8 @@ def _set_cap(op, cap, value):
         return
     st = C.current().state
     key = int(cap)
+    if value and key in _UNDRAWN_CAPS:
+        _warn_undrawn(key)
     if key in _CAPS:
         group, name = _CAPS[key]
         obj = getattr(st, group)
@@ -105,12 +111,16 @@ def _set_cap(op, cap, value):
         if value:
             # Accepted (programs enable them freely) but not rendered: say so
             # rather than draw a silently different image.
-            from .constants import CONSTANTS
-            name = next((n for n, v in CONSTANTS.items() if v == key), hex(key))
-            warnings.warn(f"texgl does not implement {name}; it is stored but has no effect",
-                          RuntimeWarning, stacklevel=3)
+            _warn_undrawn(key)
     else:
         C.invalid_enum(op, cap)
+
+
+def _warn_undrawn(key: int) -> None:
+    from .constants import CONSTANTS
+    name = next((n for n, v in CONSTANTS.items() if v == key), hex(key))
+    warnings.warn(f"texgl does not implement {name}; it is stored but has no effect",
+                  RuntimeWarning, stacklevel=4)
 
 
 def glEnable(cap):
