@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 
@@ -11,11 +10,6 @@ from .gl import _context
 from .pipeline import prefetch
 from .pipeline.framebuffer import Framebuffer
 from .state.gl_state import GLState
-
-#: glAccum is part of the rest of GL 1.x (issue 10); until it lands a context
-#: with accumulation bits warns.
-_ACCUMULATION_IMPLEMENTED = False
-
 
 #: Framebuffer bytes per pixel, for the memory budget: RGBA8, depth (uint32),
 #: stencil, softpipe's float colour cache and the read-back copies.
@@ -98,10 +92,6 @@ class Context:
                     stencil_bits=self.stencil_bits, accum_bits=self.accum_bits)
 
     def _new_framebuffer(self, width: int, height: int):
-        if self.accum_bits and not _ACCUMULATION_IMPLEMENTED:
-            warnings.warn("texgl does not implement the accumulation buffer yet: the "
-                          "context reports its bits, but glAccum raises",
-                          RuntimeWarning, stacklevel=3)
         return Framebuffer(width, height, **self.buffer_bits)
 
     def resize(self, width: int, height: int) -> None:

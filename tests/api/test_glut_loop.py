@@ -265,8 +265,7 @@ def test_context_buffer_keywords_are_validated():
     ctx = texgl.Context(4, 4)
     assert (ctx.alpha_bits, ctx.depth_bits, ctx.stencil_bits, ctx.accum_bits) == (8, 24, 8, 0)
     assert GL.glGetIntegerv(GL.GL_ALPHA_BITS) == 8 and not GL.glGetIntegerv(GL.GL_DOUBLEBUFFER)
-    with pytest.warns(RuntimeWarning, match="does not implement the accumulation buffer"):
-        ctx = texgl.Context(4, 4, alpha=False, depth=16, stencil=0, accum=True)
+    ctx = texgl.Context(4, 4, alpha=False, depth=16, stencil=0, accum=True)
     assert (ctx.alpha_bits, ctx.depth_bits, ctx.stencil_bits, ctx.accum_bits) == (0, 16, 0, 16)
     assert GL.glGetIntegerv(GL.GL_DEPTH_BITS) == 16
     with pytest.raises(ValueError, match="depth must be True, False or one of 0, 16, 24, 32"):

@@ -69,7 +69,9 @@ class MesaRenderer:
 
     def _context(self, w: int, h: int):
         osmesa, GL = self.osmesa, self.GL
-        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        # RGBA8, 24-bit depth, 8-bit stencil, 16-bit accumulation: the buffers
+        # texgl.scenes.render_texgl's contexts have.
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 16, None)
         if not ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
         buf = self.arrays.GLubyteArray.zeros((h, w, 4))

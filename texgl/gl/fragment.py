@@ -186,6 +186,10 @@ def glClear(mask):
         stencil_mask=fr.stencil_write_mask,
         scissor=(x0, y0, x1 - x0, y1 - y0),
     )
+    if mask & K.GL_ACCUM_BUFFER_BIT and ctx.framebuffer.accum is not None:
+        # The pending draws never touch the accumulation buffer: clear it now.
+        from ..pipeline import accumulation
+        accumulation.clear(ctx.framebuffer.accum, fr.clear_accum, (x0, y0, x1, y1))
 
 
 # --- colour buffer selection (spec 4.2.1, 4.3.2) -----------------------------------

@@ -69,6 +69,10 @@ class Framebuffer:
             self.color[..., 3] = 255
         self.depth = np.full((self.height, self.width), self.depth_max, np.uint32)
         self.stencil = np.zeros((self.height, self.width), np.uint8)
+        # The accumulation buffer (spec 4.2.4): signed 16 bits per channel, as Mesa
+        # keeps it (pipeline/accumulation.py); None without one.
+        self.accum = (np.zeros((self.height, self.width, 4), np.int16) if self.accum_bits
+                      else None)
         # softpipe keeps colour in float while drawing and rounds to 8 bits only
         # when it flushes: this shadow holds the float values, tile by tile.
         self.color_float = np.zeros((self.height, self.width, 4), np.float32)

@@ -92,6 +92,16 @@ class BlendEquation(IntEnum):
     MAX = 4
 
 
+class AccumOp(IntEnum):
+    """glAccum operations (spec 4.2.4)."""
+
+    ACCUM = 0
+    LOAD = 1
+    RETURN = 2
+    MULT = 3
+    ADD = 4
+
+
 class LogicOp(IntEnum):
     """glLogicOp operations (spec 4.1.10, table 4.3): the GL enum minus GL_CLEAR."""
 

@@ -104,7 +104,7 @@ def render_texgl(sc: Scene | str, size: tuple | None = None):
         sc = get(sc)
     GL, GLU = texgl_modules()
     w, h = size if size is not None else (sc.width, sc.height)
-    ctx = texgl.Context(w, h)
+    ctx = texgl.Context(w, h, accum=True)    # the buffers the Mesa harness asks OSMesa for
     sc.func(GL, GLU)
     GL.glFinish()
     img = np.asarray(ctx.image())

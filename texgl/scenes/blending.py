@@ -277,3 +277,54 @@ def scissor_clear_draw(GL, GLU):
     GL.glColor3f(1, 0, 1); GL.glVertex2f(25.1, 71.9)
     GL.glEnd()
     GL.glDisable(GL.GL_SCISSOR_TEST)
+
+
+def _accum_frame(GL, dx):
+    """One frame of the accumulation scenes: two smooth quads, shifted by dx."""
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBegin(GL.GL_QUADS)
+    for (x0, y0, x1, y1), cols in (((8, 8, 40, 56), ((1, 0.2, 0.1), (1, 0.9, 0.2))),
+                                   ((36, 20, 60, 44), ((0.1, 0.4, 1.0), (0.9, 0.9, 1.0)))):
+        GL.glColor3f(*cols[0])
+        GL.glVertex2f(x0 + dx, y0)
+        GL.glVertex2f(x1 + dx, y0)
+        GL.glColor3f(*cols[1])
+        GL.glVertex2f(x1 + dx, y1)
+        GL.glVertex2f(x0 + dx, y1)
+    GL.glEnd()
+
+
+@scene(96, 64, tags=("accum",))
+def accum_motion_blur(GL, GLU):
+    """Accumulation buffer motion blur (spec 4.2.4): LOAD then ACCUM of 5 shifted frames, each x 1/5, RETURN."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    for i in range(5):
+        _accum_frame(GL, 6 * i)
+        GL.glAccum(GL.GL_LOAD if i == 0 else GL.GL_ACCUM, 0.2)
+    GL.glAccum(GL.GL_RETURN, 1.0)
+
+
+@scene(96, 64, tags=("accum", "scissor", "color_mask"))
+def accum_ops_mult_add_mask(GL, GLU):
+    """glClearAccum, ACCUM, MULT, ADD (negative), RETURN x 1.5 under a colour mask, and a scissored RETURN."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.2, 0.1, 0.3, 1.0)
+    GL.glClearAccum(0.1, -0.2, 0.3, 0.5)
+    GL.glClear(GL.GL_ACCUM_BUFFER_BIT)
+    _accum_frame(GL, 0)
+    GL.glAccum(GL.GL_ACCUM, 0.6)
+    _accum_frame(GL, 24)
+    GL.glAccum(GL.GL_ACCUM, 0.5)
+    GL.glAccum(GL.GL_MULT, 0.8)
+    GL.glAccum(GL.GL_ADD, -0.05)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glColorMask(True, False, True, True)
+    GL.glAccum(GL.GL_RETURN, 1.5)
+    GL.glColorMask(True, True, True, True)
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(60, 30, 30, 30)
+    GL.glAccum(GL.GL_MULT, -1.0)          # negative values: RETURN clamps them to 0
+    GL.glAccum(GL.GL_ADD, 0.7)
+    GL.glAccum(GL.GL_RETURN, 1.0)
+    GL.glDisable(GL.GL_SCISSOR_TEST)

@@ -148,6 +148,7 @@ class FragmentState(Versioned):
         self.color_mask = (True, True, True, True)
         self.dither = True
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_accum = (0.0, 0.0, 0.0, 0.0)     # glClearAccum (spec 4.2.3)
         self.clear_depth = 1.0
         self.clear_stencil = 0
         self.draw_buffer = 0x0404            # GL_FRONT (single-buffered offscreen context)
