@@ -4,8 +4,14 @@ Vertex arrays and element indices may live in buffer objects: while a buffer
 is bound to GL_ARRAY_BUFFER, the pointer argument of gl*Pointer is a byte
 offset into it (PyOpenGL passes None, an int or a ctypes.c_void_p), and the
 data is read when drawing; likewise glDrawElements' indices with
-GL_ELEMENT_ARRAY_BUFFER.  glMapBuffer is not provided (Python has no client
-pointers to hand out): use glBufferSubData / glGetBufferSubData.
+GL_ELEMENT_ARRAY_BUFFER.
+
+glMapBuffer returns, as PyOpenGL does, the address of the data store (an
+int, for ``ctypes.memmove`` or ``(ctypes.c_float * n).from_address(p)``);
+texgl's int also carries ``.array``, the store as a numpy uint8 view
+(read-only under GL_READ_ONLY).  While mapped, glBufferSubData and
+glGetBufferSubData are GL_INVALID_OPERATION (spec 2.9); glBufferData and
+glDeleteBuffers unmap first.
 """
 
 from __future__ import annotations
@@ -28,6 +34,23 @@ _USAGES = {int(u) for u in (K.GL_STREAM_DRAW, K.GL_STREAM_READ, K.GL_STREAM_COPY
 
 def _buffers():
     return C.current().state.buffers
+
+
+_ACCESS = {int(a) for a in (K.GL_READ_ONLY, K.GL_WRITE_ONLY, K.GL_READ_WRITE)}
+
+
+class MappedPointer(int):
+    """glMapBuffer's result: the address of the buffer's data store, as PyOpenGL
+    returns it, with the store as a numpy uint8 view in ``array``."""
+
+    def __new__(cls, address: int, array: np.ndarray):
+        obj = super().__new__(cls, address)
+        obj.array = array
+        return obj
+
+
+def _unmap(obj) -> None:
+    obj.mapped = None
 
 
 def glGenBuffers(n):
@@ -74,6 +97,7 @@ def glDeleteBuffers(n, buffers=None):
         obj = bs.objects.pop(int(name), None)
         if obj is None:
             continue
+        _unmap(obj)                         # spec 2.9: a deleted buffer is unmapped
         for attr in _TARGETS.values():
             if getattr(bs, attr) is obj:
                 setattr(bs, attr, None)
@@ -155,6 +179,7 @@ def glBufferData(target, size, data=None, usage=None):
         if raw is None or raw.size < n:
             return C.invalid_operation("glBufferData", *args, hint=f"data has fewer than {n} bytes")
         store = raw[:n].copy()
+    _unmap(obj)                             # spec 2.9: new data unmaps the buffer
     obj.data, obj.usage = store, int(usage)
 
 
@@ -181,6 +206,8 @@ def glBufferSubData(target, offset, size=None, data=None):
     obj = _bound("glBufferSubData", target, args)
     if obj is None:
         return
+    if obj.mapped is not None:
+        return C.invalid_operation("glBufferSubData", *args, hint="the buffer is mapped")
     off, n = int(offset), int(size)
     if off < 0 or n < 0 or off + n > obj.data.size:
         return C.invalid_value("glBufferSubData", *args)
@@ -197,6 +224,9 @@ def glGetBufferSubData(target, offset, size, data=None):
         return None
     obj = _bound("glGetBufferSubData", target, args)
     if obj is None:
+        return None
+    if obj.mapped is not None:
+        C.invalid_operation("glGetBufferSubData", *args, hint="the buffer is mapped")
         return None
     off, n = int(offset), int(size)
     if off < 0 or n < 0 or off + n > obj.data.size:
@@ -217,15 +247,72 @@ def glGetBufferParameteriv(target, pname):
     if obj is None:
         return None
     values = {int(K.GL_BUFFER_SIZE): obj.data.size, int(K.GL_BUFFER_USAGE): obj.usage,
-              int(K.GL_BUFFER_ACCESS): obj.access, int(K.GL_BUFFER_MAPPED): 0}
+              int(K.GL_BUFFER_ACCESS): obj.access,
+              int(K.GL_BUFFER_MAPPED): int(obj.mapped is not None)}
     if int(pname) not in values:
         C.invalid_enum("glGetBufferParameteriv", *args)
         return None
     return np.int32(values[int(pname)])
 
 
+def glMapBuffer(target, access):
+    """Map the bound buffer's data store (spec 2.9): returns its address (see the module
+    notes; ``.array`` is the numpy view), or None after a GL error."""
+    args = (target, access)
+    if not C.outside_begin_end("glMapBuffer", args):
+        return None
+    if int(target) in _TARGETS and int(access) not in _ACCESS:
+        C.invalid_enum("glMapBuffer", *args, hint="access must be GL_READ_ONLY, GL_WRITE_ONLY "
+                                                  "or GL_READ_WRITE")
+        return None
+    obj = _bound("glMapBuffer", target, args)
+    if obj is None:
+        return None
+    if obj.mapped is not None:
+        C.invalid_operation("glMapBuffer", *args, hint="the buffer is already mapped")
+        return None
+    view = obj.data.view()
+    if int(access) == int(K.GL_READ_ONLY):
+        view.flags.writeable = False
+    obj.mapped, obj.access = view, int(access)
+    return MappedPointer(obj.data.ctypes.data, view)
+
+
+def glUnmapBuffer(target):
+    """Unmap the bound buffer (spec 2.9): GL_TRUE, or GL_FALSE with GL_INVALID_OPERATION
+    when it is not mapped."""
+    args = (target,)
+    if not C.outside_begin_end("glUnmapBuffer", args):
+        return False
+    obj = _bound("glUnmapBuffer", target, args)
+    if obj is None:
+        return False
+    if obj.mapped is None:
+        C.invalid_operation("glUnmapBuffer", *args, hint="the buffer is not mapped")
+        return False
+    _unmap(obj)
+    return True
+
+
+def glGetBufferPointerv(target, pname, params=None):
+    """GL_BUFFER_MAP_POINTER of the bound buffer: its mapped address, or None."""
+    args = (target, pname)
+    if not C.outside_begin_end("glGetBufferPointerv", args):
+        return None
+    obj = _bound("glGetBufferPointerv", target, args)
+    if obj is None:
+        return None
+    if int(pname) != int(K.GL_BUFFER_MAP_POINTER):
+        C.invalid_enum("glGetBufferPointerv", *args, hint="pname must be GL_BUFFER_MAP_POINTER")
+        return None
+    if obj.mapped is None:
+        return None
+    return MappedPointer(obj.data.ctypes.data, obj.mapped)
+
+
 for _n in ("glGenBuffers", "glDeleteBuffers", "glIsBuffer", "glBindBuffer", "glBufferData",
-           "glBufferSubData", "glGetBufferSubData", "glGetBufferParameteriv"):
+           "glBufferSubData", "glGetBufferSubData", "glGetBufferParameteriv", "glMapBuffer",
+           "glUnmapBuffer", "glGetBufferPointerv"):
     globals()[_n + "ARB"] = globals()[_n]
 
 

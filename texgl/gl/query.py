@@ -25,7 +25,7 @@ EXTENSIONS = " ".join(sorted({
     "GL_EXT_texture_filter_anisotropic", "GL_SGIS_generate_mipmap", "GL_EXT_texture3D",
     "GL_ARB_texture_cube_map", "GL_EXT_texture_cube_map", "GL_ARB_texture_env_crossbar",
     "GL_EXT_separate_specular_color", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
-    # Buffer objects (spec 2.9) without mapping: glMapBuffer raises NotImplementedError.
+    # Buffer objects (spec 2.9), glMapBuffer included.
     "GL_ARB_vertex_buffer_object",
     # texgl's own (docs/procedural_and_bump.md): procedural textures and per-pixel lighting.
     "GL_TEXGL_procedural_texture", "GL_TEXGL_per_fragment_lighting",

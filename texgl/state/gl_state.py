@@ -216,6 +216,7 @@ class BufferObject:
         self.data = np.zeros(0, np.uint8)
         self.usage = 0x88E4           # GL_STATIC_DRAW
         self.access = 0x88BA          # GL_READ_WRITE
+        self.mapped = None            # glMapBuffer's numpy view while mapped
 
 
 class BufferState:
