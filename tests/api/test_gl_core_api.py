@@ -202,9 +202,9 @@ def test_singular_matrices_draw_without_raising(ctx):
 
 
 def test_unimplemented_capabilities_warn_instead_of_drawing_silently(ctx):
-    with pytest.warns(RuntimeWarning, match="GL_POLYGON_STIPPLE"):
-        GL.glEnable(GL.GL_POLYGON_STIPPLE)
-    assert GL.glIsEnabled(GL.GL_POLYGON_STIPPLE)
+    with pytest.warns(RuntimeWarning, match="GL_MULTISAMPLE"):
+        GL.glEnable(GL.GL_MULTISAMPLE)
+    assert GL.glIsEnabled(GL.GL_MULTISAMPLE)
     with pytest.warns(RuntimeWarning, match="GL_LINE_SMOOTH"):
         GL.glEnable(GL.GL_LINE_SMOOTH)
     assert GL.glIsEnabled(GL.GL_LINE_SMOOTH)

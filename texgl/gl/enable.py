@@ -19,6 +19,7 @@ _CAPS = {
     K.GL_FOG: ("fog", "enabled"),
     K.GL_CULL_FACE: ("raster", "cull_face_enabled"),
     K.GL_LINE_STIPPLE: ("raster", "line_stipple"),
+    K.GL_POLYGON_STIPPLE: ("raster", "poly_stipple"),
     K.GL_POLYGON_OFFSET_FILL: ("raster", "polygon_offset_fill"),
     K.GL_POLYGON_OFFSET_LINE: ("raster", "polygon_offset_line"),
     K.GL_POLYGON_OFFSET_POINT: ("raster", "polygon_offset_point"),
@@ -57,7 +58,6 @@ _TEXTURE_CAPS = {
 # GL 1.5 capabilities whose stages arrive in later issues: the flag is stored
 # and queryable (glIsEnabled, glPushAttrib) so programs run; see README "Status".
 _STORED_CAPS = [
-    K.GL_POLYGON_STIPPLE,
     K.GL_INDEX_LOGIC_OP,
     K.GL_MULTISAMPLE, K.GL_SAMPLE_ALPHA_TO_COVERAGE, K.GL_SAMPLE_ALPHA_TO_ONE,
     K.GL_SAMPLE_COVERAGE,

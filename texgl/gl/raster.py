@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..pipeline.modes import Face
 from . import _context as C
 from . import _decode as D
@@ -38,6 +40,47 @@ def glLineStipple(factor, pattern):
     r = C.current().state.raster
     r.line_stipple_factor = min(max(int(factor), 1), 256)
     r.line_stipple_pattern = int(pattern) & 0xFFFF
+
+
+def glPolygonStipple(mask):
+    """The 32 x 32 polygon stipple (spec 3.5.2): a GL_BITMAP image read with the
+    unpack state, row 0 the bottom row; a fragment of a filled polygon at window
+    (x, y) is kept where bit (x mod 32, y mod 32) is set (GL_POLYGON_STIPPLE)."""
+    op = "glPolygonStipple"
+    if not C.outside_begin_end(op, (mask,)):
+        return
+    from ._arrays import pixel_bytes
+    from .pixels import pixel_stores
+    from .rasterpos import _bitmap_bits, _bitmap_bytes
+    st = C.current().state
+    store = pixel_stores(st).unpack
+    data = pixel_bytes(mask, np.uint8) if mask is not None else None
+    need = _bitmap_bytes(32, 32, store)
+    if data is None or data.size < need:
+        have = 0 if data is None else data.size
+        return C.invalid_operation(op, mask, hint=f"the mask has {have} bytes, it needs {need}")
+    bits = _bitmap_bits(data, 32, 32, store)
+    weights = np.left_shift(np.uint64(1), np.arange(32, dtype=np.uint64))
+    rows = (bits.astype(np.uint64) * weights).sum(axis=1)
+    st.raster.polygon_stipple_pattern = tuple(int(r) for r in rows)
+
+
+def glGetPolygonStipple(mask=None):
+    """The polygon stipple as 128 bytes (32 rows of 4, bottom row first, most
+    significant bit first unless GL_PACK_LSB_FIRST); written into ``mask`` if given."""
+    op = "glGetPolygonStipple"
+    if not C.outside_begin_end(op, ()):
+        return None
+    from .pixels import pixel_stores
+    st = C.current().state
+    rows = np.array(st.raster.polygon_stipple_pattern, np.uint64)
+    bits = ((rows[:, None] >> np.arange(32, dtype=np.uint64)) & np.uint64(1)).astype(np.uint8)
+    lsb = pixel_stores(st).pack.lsb_first
+    out = np.packbits(bits, axis=1, bitorder="little" if lsb else "big").reshape(-1)
+    if mask is not None:
+        from .._surface import write_output
+        return write_output(op, mask, out.tobytes())
+    return out
 
 
 def glCullFace(mode):

@@ -83,9 +83,12 @@ class DrawParams:
     polygon_offset: tuple | None = None
     # Line stipple (spec 3.4.2): (factor, pattern), None when GL_LINE_STIPPLE is off.
     line_stipple: tuple | None = None
+    # Polygon stipple (spec 3.5.2): 32 row words, None when GL_POLYGON_STIPPLE is off.
+    polygon_stipple: tuple | None = None
     # Derived once per state (the state layer reuses a DrawParams until the
     # state changes; the matrices are filled in per draw):
     _backend: object = field(default=None, repr=False, compare=False)    # BackendState
+    _backend_unstippled: object = field(default=None, repr=False, compare=False)
     _static: object = field(default=None, repr=False, compare=False)     # front-end constants
     _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
 
@@ -111,7 +114,8 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     consts = front_end_constants(params)
     k = varying_width(params)
     flat = _flat(params, k)
-    row = scene.state_row(backend_state(params, fb))
+    polygons = kind == 2                 # draw kinds: 0 points, 1 lines, 2 polygons
+    row = scene.state_row(backend_state(params, fb, polygons))
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
             float(params.point_size), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
@@ -119,7 +123,7 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     if n < 0:
         # The frame's arrays are full: grow them (or run the frame) and draw again.
         scene.reserve(-n, words)
-        row = scene.state_row(backend_state(params, fb))
+        row = scene.state_row(backend_state(params, fb, polygons))
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
                            scene.geom, scene.info, scene.box, scene.planes, _links(kind, params))
     scene.commit(n, words)
@@ -310,7 +314,7 @@ def _flat_columns(k: int, params) -> np.ndarray:
 
 # --- back-end state ------------------------------------------------------------------
 
-def backend_state(params: DrawParams, fb) -> BackendState:
+def backend_state(params: DrawParams, fb, polygons: bool = True) -> BackendState:
     """The draw's row of back-end state (kernels/layout.py S_* / F_*), made once per params.
 
     Texturing: every enabled unit's sampler, filter choice and combiner
@@ -318,8 +322,21 @@ def backend_state(params: DrawParams, fb) -> BackendState:
     (3.9); fog (3.10); the per-fragment operations (4.1); the draw bounds
     (framebuffer ∩ scissor) and the varyings' layout.
     """
-    if params._backend is not None:
+    if params._backend is None:
+        params._backend = _backend_row(params, fb)
+    if polygons or params.polygon_stipple is None:
         return params._backend
+    # Lines and points are never polygon-stippled (spec 3.5.2), wide lines though
+    # they become triangles: their row has the stipple off.
+    if params._backend_unstippled is None:
+        b = params._backend
+        ints = b.ints.copy()
+        ints[L.S_POLY_STIPPLE] = 0
+        params._backend_unstippled = BackendState(ints, b.floats, b.blobs)
+    return params._backend_unstippled
+
+
+def _backend_row(params: DrawParams, fb) -> BackendState:
     ints = np.zeros(L.N_STATE_I, np.int64)
     floats = np.zeros(L.N_STATE_F, np.float32)
     k = varying_width(params)
@@ -380,8 +397,10 @@ def backend_state(params: DrawParams, fb) -> BackendState:
     ints[L.S_NORMAL_MAP] = -1
     if per_fragment_lighting(params):
         _pack_fragment_lighting(params, ints, floats)
-    params._backend = BackendState(ints, floats, tuple(blobs))
-    return params._backend
+    if params.polygon_stipple is not None:
+        ints[L.S_POLY_STIPPLE] = 1
+        ints[L.S_STIPPLE_ROWS:L.S_STIPPLE_ROWS + 32] = params.polygon_stipple
+    return BackendState(ints, floats, tuple(blobs))
 
 
 def _pack_fragment_lighting(params: DrawParams, ints: np.ndarray, floats: np.ndarray) -> None:

@@ -575,3 +575,55 @@ def line_stipple_wide_and_clipped(GL, GLU):
         GL.glVertex3f(x * 0.2, 0.0, -12.0)
     GL.glEnd()
     GL.glDisable(GL.GL_LINE_STIPPLE)
+
+
+def _stipple_mask(kind):
+    """A 32 x 32 polygon stipple as glPolygonStipple takes it (128 bytes, MSB first)."""
+    y, x = np.mgrid[0:32, 0:32]
+    if kind == "checker":
+        bits = ((x // 4 + y // 4) % 2).astype(np.uint8)
+    else:                                  # a diagonal hatch, asymmetric in x and y
+        bits = (((x + 2 * y) % 8) < 3).astype(np.uint8)
+    return np.packbits(bits, axis=1).tobytes()
+
+
+@scene(96, 64, tags=("polygon", "polygon_stipple"))
+def polygon_stipple_patterns(GL, GLU):
+    """glPolygonStipple (spec 3.5.2): a checker and a hatch in window coordinates, on a triangle and a smooth quad; lines and points stay solid."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.1, 0.1, 0.2, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glEnable(GL.GL_POLYGON_STIPPLE)
+    GL.glPolygonStipple(_stipple_mask("checker"))
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(1.0, 0.4, 0.2)
+    GL.glVertex2f(4, 4)
+    GL.glColor3f(0.2, 1.0, 0.4)
+    GL.glVertex2f(44, 8)
+    GL.glColor3f(0.3, 0.4, 1.0)
+    GL.glVertex2f(20, 58)
+    GL.glEnd()
+    GL.glPolygonStipple(_stipple_mask("hatch"))
+    GL.glBegin(GL.GL_QUADS)
+    GL.glColor3f(1.0, 1.0, 0.3)
+    GL.glVertex2f(50, 6)
+    GL.glColor3f(0.3, 1.0, 1.0)
+    GL.glVertex2f(92, 6)
+    GL.glColor3f(1.0, 0.3, 1.0)
+    GL.glVertex2f(92, 40)
+    GL.glColor3f(1.0, 1.0, 1.0)
+    GL.glVertex2f(50, 40)
+    GL.glEnd()
+    GL.glColor3f(1.0, 1.0, 1.0)
+    GL.glLineWidth(3.0)
+    GL.glBegin(GL.GL_LINES)                # lines are not polygon-stippled, wide or not
+    GL.glVertex2f(50.5, 50.5)
+    GL.glVertex2f(92.5, 56.5)
+    GL.glEnd()
+    GL.glLineWidth(1.0)
+    GL.glPointSize(4.0)
+    GL.glBegin(GL.GL_POINTS)
+    GL.glVertex2f(60.5, 46.5)
+    GL.glEnd()
+    GL.glPointSize(1.0)
+    GL.glDisable(GL.GL_POLYGON_STIPPLE)

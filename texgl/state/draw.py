@@ -86,6 +86,7 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
     return pipeline_draw.DrawParams(
         polygon_offset=_polygon_offset(ra, ctx.depth_bits),
         line_stipple=_line_stipple(ra),
+        polygon_stipple=ra.polygon_stipple_pattern if ra.poly_stipple else None,
         modelview=tr.modelview.top,
         projection=tr.projection.top,
         viewport=tr.viewport,

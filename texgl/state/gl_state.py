@@ -100,6 +100,9 @@ class RasterState(Versioned):
         self.line_stipple = False                # GL_LINE_STIPPLE (spec 3.4.2)
         self.line_stipple_factor = 1
         self.line_stipple_pattern = 0xFFFF
+        self.poly_stipple = False                # GL_POLYGON_STIPPLE (spec 3.5.2)
+        # glPolygonStipple: 32 rows from the bottom, bit x of row y = pixel (x, y).
+        self.polygon_stipple_pattern = (0xFFFFFFFF,) * 32
         self.cull_face_enabled = False
         self.cull_face = Face.BACK
         self.front_face = Winding.CCW

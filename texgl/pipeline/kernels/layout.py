@@ -98,7 +98,9 @@ S_LFLAGS = S_LIGHTING + 3                      # kernels/vertex.py LG_* flags (L
 S_LIGHTS_I = S_LFLAGS + 17                     # MAX_LIGHTS x LIGHT_I
 S_LOGIC_ON = S_LIGHTS_I + MAX_LIGHTS * 3       # 1: GL_COLOR_LOGIC_OP (blending is then off)
 S_LOGIC_OP = S_LOGIC_ON + 1                    # modes.LogicOp
-N_STATE_I = S_LOGIC_OP + 1
+S_POLY_STIPPLE = S_LOGIC_OP + 1                # 1: GL_POLYGON_STIPPLE on this row's triangles
+S_STIPPLE_ROWS = S_POLY_STIPPLE + 1            # 32 rows, bit x of row y: pixel (x, y) mod 32
+N_STATE_I = S_STIPPLE_ROWS + 32
 
 # float row
 F_ALPHA_REF = 0

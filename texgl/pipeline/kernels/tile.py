@@ -56,7 +56,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
                      S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
-                     U_PROCEDURAL, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
+                     U_PROCEDURAL, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
 from .perpixel import LIGHT_FRAGMENTS, lighting_address
@@ -723,6 +723,14 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
     _centres(m, pos, fxy)
     for i in range(m):
         alive[i] = 1
+    if kind == TRIANGLE and si[S_POLY_STIPPLE] != 0:
+        # Polygon stipple (spec 3.5.2): window (x, y) keeps bit x mod 32 of row y mod 32.
+        for i in range(m):
+            row = si[S_STIPPLE_ROWS + (pos[1, i] & 31)]
+            alive[i] = (row >> (pos[0, i] & 31)) & 1
+        m = _compact(m, alive, pos, po, zq, fxy)
+        if m == 0:
+            return
     # Depth at the pixel centre (plane 1; spec 3.5.1: screen-linear).
     if depth_on:
         if fragments:
