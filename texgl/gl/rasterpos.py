@@ -1,6 +1,6 @@
 """The current raster position and pixel rectangles (spec 2.13, 3.6.4, 3.6.5, 3.7).
 
-glRasterPos*, glWindowPos*, glPixelZoom, glDrawPixels and glBitmap.  The
+glRasterPos*, glWindowPos*, glPixelZoom, glDrawPixels, glCopyPixels and glBitmap.  The
 raster position is transformed exactly like a vertex (lighting, texgen and
 the texture matrix included); glDrawPixels and glBitmap then produce
 fragments that go through texturing, fog and the per-fragment operations
@@ -195,27 +195,110 @@ def glDrawPixels(width, height, format, type, pixels):
         return                                   # an image at infinity covers no pixel
     if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
         return
+    if fmt == PixelFormat.DEPTH_COMPONENT:
+        image = PT.unpack_pixels(buf, fmt, ptype, w, h, 1, store)[0][..., 0]
+    elif int(format) == ABGR:
+        image = PT.unpack_pixels(buf, PixelFormat.RGBA, ptype, w, h, 1, store)[0][..., ::-1]
+    else:
+        image = PT.unpack_rgba(buf, fmt, ptype, w, h, 1, store)[0]
+    _draw_image(ctx, image, depth=fmt == PixelFormat.DEPTH_COMPONENT)
+
+
+def _draw_image(ctx, image: np.ndarray, depth: bool, origin=(0, 0)) -> None:
+    """Fragments of a w x h image (RGBA floats (h, w, 4), or depths (h, w) when
+    ``depth``) at the raster position, zoomed (spec 3.6.4-3.6.5), through
+    texturing, fog and the per-fragment operations.  ``origin`` shifts the
+    image in source pixels (glCopyPixels of a clipped rectangle)."""
+    rp = ctx.state.raster_pos
+    h, w = image.shape[:2]
+    xr, yr, zr = rp.window[:3]
     zx, zy = rp.zoom
     fb = ctx.framebuffer
     # Mesa places the image at the raster position rounded to whole pixels
     # (_mesa_DrawPixels: IROUND of RasterPos), then zooms from there.
-    wx, wy, sx, sy = _zoomed_pixels(math.floor(xr + 0.5), math.floor(yr + 0.5), w, h, zx, zy,
+    wx, wy, sx, sy = _zoomed_pixels(math.floor(xr + 0.5) + origin[0] * zx,
+                                    math.floor(yr + 0.5) + origin[1] * zy, w, h, zx, zy,
                                     fb.width, fb.height)
     params = draw_params(ctx)
-    if fmt == PixelFormat.DEPTH_COMPONENT:
-        comps = PT.unpack_pixels(buf, fmt, ptype, w, h, 1, store)[0]
-        z = np.clip(comps[sy, sx, 0].astype(np.float64), 0.0, 1.0)
+    if depth:
+        z = np.clip(image[sy, sx].astype(np.float64), 0.0, 1.0)
         colors = None
     else:
-        if int(format) == ABGR:
-            rgba = PT.unpack_pixels(buf, PixelFormat.RGBA, ptype, w, h, 1, store)[0][..., ::-1]
-        else:
-            rgba = PT.unpack_rgba(buf, fmt, ptype, w, h, 1, store)[0]
-        colors = np.clip(rgba[sy, sx], 0.0, 1.0)
+        colors = np.clip(image[sy, sx], 0.0, 1.0)
         z = zr
     with np.errstate(all="ignore"):
-        pipeline_draw.draw_pixel_fragments(ctx.framebuffer, wx.astype(np.int32), wy.astype(np.int32),
+        pipeline_draw.draw_pixel_fragments(fb, wx.astype(np.int32), wy.astype(np.int32),
                                            z, colors, _raster_attrs(ctx, rp), params)
+
+
+_COPY_TYPES = {int(K.GL_COLOR): "color", int(K.GL_DEPTH): "depth", int(K.GL_STENCIL): "stencil"}
+
+
+def glCopyPixels(x, y, width, height, type):
+    """Copy a rectangle of the framebuffer to the raster position (spec 4.3.3).
+
+    GL_COLOR and GL_DEPTH produce fragments as glDrawPixels would with the
+    rectangle's colours or depths (zoomed, textured, fogged, per-fragment
+    operations); GL_STENCIL writes the stencil indices under the stencil
+    write mask and the scissor box.  Source pixels outside the framebuffer
+    are not copied (the destination shifts with the clipped source, as Mesa
+    clips it).
+    """
+    args = (x, y, width, height, type)
+    op = "glCopyPixels"
+    if not C.outside_begin_end(op, args):
+        return
+    kind = _COPY_TYPES.get(int(type))
+    if kind is None:
+        return C.invalid_enum(op, *args, hint="type must be GL_COLOR, GL_DEPTH or GL_STENCIL")
+    w, h = V.integer(op, "width", width), V.integer(op, "height", height)
+    x0, y0 = V.integer(op, "x", x), V.integer(op, "y", y)
+    if w < 0 or h < 0:
+        return C.invalid_value(op, *args)
+    ctx = C.current()
+    fb = ctx.framebuffer
+    if (kind == "depth" and not fb.has_depth) or (kind == "stencil" and not fb.has_stencil):
+        return C.invalid_operation(op, *args, hint=f"the context has no {kind} buffer")
+    rp = ctx.state.raster_pos
+    if not rp.valid:
+        return
+    # Clip the source to the framebuffer.
+    cx0, cy0 = max(x0, 0), max(y0, 0)
+    cx1, cy1 = min(x0 + w, fb.width), min(y0 + h, fb.height)
+    if cx1 <= cx0 or cy1 <= cy0:
+        return
+    fb.flush()                                   # a read-back: the pending draws first
+    origin = (cx0 - x0, cy0 - y0)
+    if kind == "color":
+        src = fb.color[cy0:cy1, cx0:cx1].astype(np.float32) * np.float32(1.0 / 255.0)
+        _draw_image(ctx, src, depth=False, origin=origin)
+    elif kind == "depth":
+        src = fb.depth[cy0:cy1, cx0:cx1].astype(np.float64) / fb.depth_max
+        _draw_image(ctx, src, depth=True, origin=origin)
+    else:
+        _copy_stencil(ctx, fb.stencil[cy0:cy1, cx0:cx1].copy(), origin)
+
+
+def _copy_stencil(ctx, src: np.ndarray, origin) -> None:
+    """glCopyPixels(GL_STENCIL): indices to the zoomed destination pixels within the
+    scissor box, under the stencil write mask (spec 4.3.3, 4.3.1)."""
+    from ..state.draw import draw_bounds
+    rp = ctx.state.raster_pos
+    xr, yr = rp.window[:2]
+    if not (math.isfinite(xr) and math.isfinite(yr)):
+        return
+    fb = ctx.framebuffer
+    h, w = src.shape
+    zx, zy = rp.zoom
+    wx, wy, sx, sy = _zoomed_pixels(math.floor(xr + 0.5) + origin[0] * zx,
+                                    math.floor(yr + 0.5) + origin[1] * zy, w, h, zx, zy,
+                                    fb.width, fb.height)
+    bx0, by0, bx1, by1 = draw_bounds(ctx)
+    keep = (wx >= bx0) & (wx < bx1) & (wy >= by0) & (wy < by1)
+    wx, wy, sx, sy = wx[keep], wy[keep], sx[keep], sy[keep]
+    mask = np.uint8(ctx.state.fragment.stencil_write_mask & 0xFF)
+    old = fb.stencil[wy, wx]
+    fb.stencil[wy, wx] = (src[sy, sx] & mask) | (old & ~mask)
 
 
 def _bitmap_bytes(w, h, store) -> int:

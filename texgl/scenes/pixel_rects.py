@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._registry import scene
+from ._util import ortho
 
 _GLYPH = np.array([0x18, 0x3C, 0x66, 0xC3, 0xFF, 0xC3, 0xC3, 0x00], np.uint8)   # an 'A', bottom row first
 
@@ -74,3 +75,79 @@ def bitmap_glyphs(GL, GLU):
     for _ in range(5):
         GL.glBitmap(8, 8, 1.0, 1.0, 11.0, 0.0, _GLYPH)
     GL.glDisable(GL.GL_BLEND)
+
+
+@scene(96, 96, tags=("pixels", "copy_pixels", "zoom"))
+def copy_pixels_color_zoom(GL, GLU):
+    """glCopyPixels(GL_COLOR) of a smooth triangle: 1:1, zoomed 2 x 1.5, mirrored (-1, -1), and blended over."""
+    ortho(GL, 96, 96)
+    GL.glClearColor(0.1, 0.1, 0.15, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor4f(1.0, 0.2, 0.1, 1.0)
+    GL.glVertex2f(2, 2)
+    GL.glColor4f(0.2, 1.0, 0.3, 0.5)
+    GL.glVertex2f(30, 4)
+    GL.glColor4f(0.2, 0.4, 1.0, 0.2)
+    GL.glVertex2f(12, 30)
+    GL.glEnd()
+    GL.glRasterPos2i(40, 2)
+    GL.glCopyPixels(0, 0, 32, 32, GL.GL_COLOR)
+    GL.glPixelZoom(2.0, 1.5)
+    GL.glRasterPos2i(2, 40)
+    GL.glCopyPixels(2, 2, 24, 24, GL.GL_COLOR)
+    GL.glPixelZoom(-1.0, -1.0)
+    GL.glRasterPos2i(94, 94)
+    GL.glCopyPixels(0, 0, 32, 32, GL.GL_COLOR)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glRasterPos2i(60, 36)
+    GL.glCopyPixels(0, 0, 32, 32, GL.GL_COLOR)
+    GL.glDisable(GL.GL_BLEND)
+
+
+@scene(64, 64, tags=("pixels", "copy_pixels", "depth", "stencil"))
+def copy_pixels_depth_stencil(GL, GLU):
+    """glCopyPixels of GL_DEPTH (through the depth test) and GL_STENCIL (under the write mask), shown by a stencil-tested quad."""
+    ortho(GL, 64, 64)
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClearStencil(0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_ALWAYS, 5, 0xFF)
+    GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+    GL.glBegin(GL.GL_QUADS)                  # a depth ramp, stencil 5 where drawn
+    GL.glColor3f(0.3, 0.3, 0.8)
+    GL.glVertex3f(2, 2, 0.9)
+    GL.glVertex3f(30, 2, -0.9)
+    GL.glVertex3f(30, 30, -0.9)
+    GL.glVertex3f(2, 30, 0.9)
+    GL.glEnd()
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    GL.glColor3f(1.0, 0.8, 0.2)              # the raster colour of the depth copy
+    GL.glRasterPos2i(32, 2)
+    GL.glCopyPixels(0, 0, 32, 32, GL.GL_DEPTH)
+    GL.glBegin(GL.GL_QUADS)                  # a flat quad at depth 0.5 through both halves
+    GL.glColor3f(0.2, 1.0, 0.4)
+    GL.glVertex3f(0, 12, 0.0)
+    GL.glVertex3f(64, 12, 0.0)
+    GL.glVertex3f(64, 20, 0.0)
+    GL.glVertex3f(0, 20, 0.0)
+    GL.glEnd()
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glStencilMask(0x06)                   # 5 & 6 = 4 lands above, under the mask
+    GL.glRasterPos2i(8, 34)
+    GL.glPixelZoom(1.5, 1.0)
+    GL.glCopyPixels(0, 0, 32, 28, GL.GL_STENCIL)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glStencilMask(0xFF)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_EQUAL, 4, 0xFF)
+    GL.glColor3f(1.0, 0.3, 0.9)
+    GL.glRectf(0, 32, 64, 64)
+    GL.glStencilFunc(GL.GL_EQUAL, 5, 0xFF)
+    GL.glColor3f(0.9, 0.9, 0.9)
+    GL.glRectf(0, 0, 64, 6)
+    GL.glDisable(GL.GL_STENCIL_TEST)
