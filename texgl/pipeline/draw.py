@@ -26,7 +26,7 @@ from .kernels import primitives as PR
 from .kernels import vertex as VX
 from .linalg import safe_inverse
 from .procedural_texture import ProceduralImages
-from .modes import Face, PolygonMode, ShadeModel, TextureTarget, Winding
+from .modes import BaseFormat, Face, PolygonMode, ShadeModel, TextureTarget, Winding
 from .scene import BackendState
 from .vertex import VertexRecord
 
@@ -43,6 +43,9 @@ class UnitParams:
     matrix: np.ndarray          # the unit's texture matrix (4x4)
     lod_bias: float = 0.0       # GL_TEXTURE_LOD_BIAS of the unit (TEXTURE_FILTER_CONTROL)
     texgen: object = None       # texgen.TexGenParams; None: no coordinate generated
+    # A depth texture: (DEPTH_TEXTURE_MODE as a BaseFormat, the compare function of
+    # COMPARE_R_TO_TEXTURE or None); None for other textures.
+    depth: tuple | None = None
 
 
 @dataclass
@@ -307,7 +310,9 @@ def _flat_columns(k: int, params) -> np.ndarray:
     if params.fog is None:
         flat[VaryingLayout.FOG] = True
     for i, u in enumerate(params.units):
-        if u.sampler.target in (TextureTarget.TEXTURE_1D, TextureTarget.TEXTURE_2D):
+        compares = u.depth is not None and u.depth[1] is not None
+        if u.sampler.target in (TextureTarget.TEXTURE_1D, TextureTarget.TEXTURE_2D) \
+                and not compares:
             flat[VaryingLayout.texcoord(i).start + 2] = True      # r is not looked at
     return flat
 
@@ -373,6 +378,10 @@ def _backend_row(params: DrawParams, fb) -> BackendState:
             ints[ub + L.U_PROCEDURAL] = 1
             ints[ub + L.U_ANISO] = 0
             ints[ub + L.U_SINGLE] = 0 if u.sampler.min_filter in texture_sample.MIPMAP_FILTERS else 1
+        if u.depth is not None:
+            mode, func = u.depth
+            ints[ub + L.U_DEPTH] = _DEPTH_MODES[mode]
+            ints[ub + L.U_COMPARE] = 0 if func is None else 1 + int(func)
         ints[ub + L.U_COLUMN] = VaryingLayout.texcoord(i).start
         c = u.combine
         ints[ub + L.U_RGB_FUNC] = int(c.rgb_func)
@@ -401,6 +410,9 @@ def _backend_row(params: DrawParams, fb) -> BackendState:
         ints[L.S_POLY_STIPPLE] = 1
         ints[L.S_STIPPLE_ROWS:L.S_STIPPLE_ROWS + 32] = params.polygon_stipple
     return BackendState(ints, floats, tuple(blobs))
+
+
+_DEPTH_MODES = {BaseFormat.LUMINANCE: 1, BaseFormat.INTENSITY: 2, BaseFormat.ALPHA: 3}
 
 
 def _pack_fragment_lighting(params: DrawParams, ints: np.ndarray, floats: np.ndarray) -> None:

@@ -244,3 +244,138 @@ def tex_objects_rebind(GL, GLU):
             GL.glDisable(GL.GL_TEXTURE_2D)
             GL.glColor3f(0.3, 0.8, 0.5)
         tex_quad(GL, x0, y0, x0 + 26, y0 + 26, -0.3, -0.2, 1.4, 1.3)
+
+
+def _depth_ramp_texture(GL, filt):
+    """An 8 x 8 DEPTH_COMPONENT texture: depth rises along s from 0.1 to 0.9."""
+    d = np.tile(np.linspace(0.1, 0.9, 8, dtype=np.float32), (8, 1))
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_DEPTH_COMPONENT24, 8, 8, 0, GL.GL_DEPTH_COMPONENT,
+                    GL.GL_FLOAT, d)
+    for pname in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, filt)
+    for pname in (GL.GL_TEXTURE_WRAP_S, GL.GL_TEXTURE_WRAP_T):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, GL.GL_CLAMP_TO_EDGE)
+    return tex
+
+
+@scene(128, 96, tags=("texture", "depth_texture", "shadow"))
+def depth_texture_compare_funcs(GL, GLU):
+    """ARB_shadow: the eight TEXTURE_COMPARE_FUNCs against r rising along t (LINEAR), then the three DEPTH_TEXTURE_MODEs."""
+    ortho(GL, 128, 96)
+    GL.glClearColor(0.2, 0.15, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _depth_ramp_texture(GL, GL.GL_LINEAR)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE, GL.GL_COMPARE_R_TO_TEXTURE)
+    funcs = (GL.GL_NEVER, GL.GL_LESS, GL.GL_EQUAL, GL.GL_LEQUAL, GL.GL_GREATER, GL.GL_NOTEQUAL,
+             GL.GL_GEQUAL, GL.GL_ALWAYS)
+    GL.glColor3f(1.0, 0.8, 0.4)
+    for i, func in enumerate(funcs):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, func)
+        x0, y0 = 32 * (i % 4) + 2, 34 + 32 * (i // 4)
+        GL.glBegin(GL.GL_QUADS)
+        for s, t, x, y in ((0, 0, x0, y0), (1, 0, x0 + 28, y0), (1, 1, x0 + 28, y0 + 28),
+                           (0, 1, x0, y0 + 28)):
+            GL.glTexCoord3f(s, t, 0.05 + 0.9 * t)     # r: the value compared
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE, GL.GL_NONE)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    for i, mode in enumerate((GL.GL_LUMINANCE, GL.GL_INTENSITY, GL.GL_ALPHA)):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_DEPTH_TEXTURE_MODE, mode)
+        x0 = 2 + 42 * i
+        GL.glBegin(GL.GL_QUADS)
+        for s, t, x, y in ((0, 0, x0, 2), (1, 0, x0 + 38, 2), (1, 1, x0 + 38, 30), (0, 1, x0, 30)):
+            GL.glTexCoord2f(s, t)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    GL.glDisable(GL.GL_BLEND)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+
+
+def _shadow_scene_geometry(GL, GLU):
+    q = GLU.gluNewQuadric()
+    GL.glColor3f(0.8, 0.8, 0.7)
+    GL.glBegin(GL.GL_QUADS)                    # the ground
+    GL.glNormal3f(0, 1, 0)
+    for x, z in ((-3, -3), (-3, 3), (3, 3), (3, -3)):
+        GL.glVertex3f(x, 0, z)
+    GL.glEnd()
+    GL.glColor3f(0.9, 0.3, 0.2)
+    GL.glPushMatrix()
+    GL.glTranslatef(0.0, 1.0, 0.0)
+    GLU.gluSphere(q, 0.8, 24, 16)
+    GL.glPopMatrix()
+    GL.glColor3f(0.2, 0.5, 0.9)
+    GL.glPushMatrix()
+    GL.glTranslatef(1.6, 0.5, 1.0)
+    GL.glScalef(0.5, 1.0, 0.5)
+    GLU.gluCylinder(q, 0.8, 0.8, 1.0, 16, 2)
+    GL.glPopMatrix()
+
+
+@scene(96, 96, tags=("texture", "depth_texture", "shadow", "texgen", "polygon_offset"))
+def shadow_map_two_pass(GL, GLU):
+    """The classic two-pass shadow map: depth from the light (polygon offset), glCopyTexImage2D(DEPTH_COMPONENT), EYE_LINEAR texgen with bias x light projection x light view, LEQUAL compare."""
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    # Pass 1: depth from the light into a 64 x 64 corner, copied to a depth texture.
+    GL.glViewport(0, 0, 64, 64)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(60.0, 1.0, 2.0, 12.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GLU.gluLookAt(2.5, 6.0, 1.5, 0, 0, 0, 0, 1, 0)
+    GL.glEnable(GL.GL_POLYGON_OFFSET_FILL)
+    GL.glPolygonOffset(2.0, 4.0)
+    _shadow_scene_geometry(GL, GLU)
+    GL.glDisable(GL.GL_POLYGON_OFFSET_FILL)
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glCopyTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_DEPTH_COMPONENT, 0, 0, 64, 64, 0)
+    for pname in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, GL.GL_NEAREST)
+    for pname in (GL.GL_TEXTURE_WRAP_S, GL.GL_TEXTURE_WRAP_T):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, GL.GL_CLAMP_TO_EDGE)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_MODE, GL.GL_COMPARE_R_TO_TEXTURE)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_COMPARE_FUNC, GL.GL_LEQUAL)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_DEPTH_TEXTURE_MODE, GL.GL_LUMINANCE)
+    # Pass 2: the scene from the eye, the shadow test modulating the colour.
+    GL.glViewport(0, 0, 96, 96)
+    GL.glClearColor(0.1, 0.1, 0.15, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 1.0, 1.0, 20.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GLU.gluLookAt(0.0, 4.0, 7.0, 0, 0.5, 0, 0, 1, 0)
+    # Eye planes given under the camera's view: the coordinates are world positions.
+    for coord, cap, plane in ((GL.GL_S, GL.GL_TEXTURE_GEN_S, (1, 0, 0, 0)),
+                              (GL.GL_T, GL.GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
+                              (GL.GL_R, GL.GL_TEXTURE_GEN_R, (0, 0, 1, 0)),
+                              (GL.GL_Q, GL.GL_TEXTURE_GEN_Q, (0, 0, 0, 1))):
+        GL.glTexGeni(coord, GL.GL_TEXTURE_GEN_MODE, GL.GL_EYE_LINEAR)
+        GL.glTexGenfv(coord, GL.GL_EYE_PLANE, plane)
+        GL.glEnable(cap)
+    GL.glMatrixMode(GL.GL_TEXTURE)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.5, 0.5, 0.5)
+    GL.glScalef(0.5, 0.5, 0.5)
+    GLU.gluPerspective(60.0, 1.0, 2.0, 12.0)
+    GLU.gluLookAt(2.5, 6.0, 1.5, 0, 0, 0, 0, 1, 0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    _shadow_scene_geometry(GL, GLU)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    for cap in (GL.GL_TEXTURE_GEN_S, GL.GL_TEXTURE_GEN_T, GL.GL_TEXTURE_GEN_R, GL.GL_TEXTURE_GEN_Q):
+        GL.glDisable(cap)
+    GL.glMatrixMode(GL.GL_TEXTURE)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)

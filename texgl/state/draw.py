@@ -70,7 +70,7 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
             units.append(pipeline_draw.UnitParams(
                 unit=i, images=setup.images, sampler=setup.sampler, combine=setup.combine,
                 env_color=tuple(setup.env_color), matrix=setup.matrix,
-                lod_bias=getattr(setup, "lod_bias", 0.0),
+                lod_bias=getattr(setup, "lod_bias", 0.0), depth=setup.depth,
                 texgen=st.texture.units[i].texgen_params(tr.normalize, tr.rescale_normal)))
     fog = None
     if st.fog.enabled:

@@ -274,6 +274,7 @@ class UnitSetup:
     matrix: np.ndarray
     lod_bias: float
     texture: TextureObject
+    depth: tuple | None = None    # pipeline.draw.UnitParams.depth
 
 
 _S, _O, _F = CombineSource, CombineOperand, CombineFunc
@@ -447,8 +448,14 @@ class TextureState:
             if not complete:
                 out.append(None)
                 continue
+            depth = None
+            if base == BaseFormat.DEPTH_COMPONENT:
+                # DEPTH_TEXTURE_MODE says how the depth (or the comparison's result)
+                # is seen: as a LUMINANCE, INTENSITY or ALPHA texel (ARB_depth_texture).
+                base = obj.depth_texture_mode
+                depth = (base, obj.compare_func if obj.compare_mode else None)
             out.append(UnitSetup(
                 target=t, images=images, sampler=sampler, combine=u.combine_params(base),
                 env_color=tuple(u.env_color), matrix=u.matrix.top, lod_bias=float(u.lod_bias),
-                texture=obj))
+                texture=obj, depth=depth))
         return out

@@ -81,7 +81,9 @@ U_ALPHA_OP = 16        # 3
 U_RGB_SRC = 19         # 3 CombineSource codes (TEXTURE0 + n for unit n)
 U_ALPHA_SRC = 22       # 3
 U_PROCEDURAL = 25      # 1: the unit's texture is a procedural function (blob STORAGE_PROCEDURAL)
-U_STRIDE = 26
+U_DEPTH = 26           # depth texture: DEPTH_TEXTURE_MODE, 1 LUMINANCE 2 INTENSITY 3 ALPHA; 0 other
+U_COMPARE = 27         # COMPARE_R_TO_TEXTURE: 1 + CompareFunc; 0 off (ARB_shadow)
+U_STRIDE = 28
 
 MAX_UNITS = 8
 

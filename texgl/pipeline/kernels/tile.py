@@ -56,7 +56,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
                      S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
-                     U_PROCEDURAL, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
+                     U_PROCEDURAL, U_DEPTH, U_COMPARE, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
 from .link import INTERNAL, KernelSignature
 from .perpixel import LIGHT_FRAGMENTS, lighting_address
@@ -809,6 +809,9 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     sfl[fb + FU_MAX_ANISO], m, tc[u, 0], tc[u, 1], tc[u, 2], tc[u, 3], dv[u],
                     src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS],
                     links[LINK_ANISO])
+        if si[ub + U_DEPTH] != 0:
+            _depth_texels(si[ub + U_DEPTH], si[ub + U_COMPARE], m, tc[u, 2], tc[u, 3],
+                          src[ROW_TEXTURE0 + u])
     if si[S_LIGHTING] != 0 and not fragments:
         _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, nunits,
                            src, extra, dv, vals, links)
@@ -861,6 +864,31 @@ def _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, 
     for c in range(4):
         for i in range(m):
             src[ROW_PREVIOUS, c, i] = src[ROW_PRIMARY, c, i]
+
+
+@njit(cache=True, inline="always")
+def _depth_texels(mode, compare, m, r_in, q_in, out):
+    """A depth texture's texels (ARB_depth_texture, ARB_shadow; GL 1.4 3.8.14), as
+    softpipe's sample_compare and the state tracker's swizzle give them: with
+    COMPARE_R_TO_TEXTURE the filtered depth D becomes 1.0 where clamp(r/q, 0, 1)
+    FUNC D, else 0.0 (the comparison follows the filtering); then LUMINANCE is
+    (v, v, v, 1), INTENSITY (v, v, v, v), ALPHA (0, 0, 0, v)."""
+    for i in range(m):
+        v = out[0, i]
+        if compare != 0:
+            r = r_in[i] * (_F1 / q_in[i])
+            r = min(max(r, _F0), _F1)
+            v = _F1 if _compare(compare - 1, r, v) else _F0
+        if mode == 3:
+            out[0, i] = _F0
+            out[1, i] = _F0
+            out[2, i] = _F0
+            out[3, i] = v
+        else:
+            out[0, i] = v
+            out[1, i] = v
+            out[2, i] = v
+            out[3, i] = v if mode == 2 else _F1
 
 
 @njit(cache=True, inline="always")
