@@ -63,3 +63,19 @@ def test_no_depth_buffer_and_an_invalid_raster_position():
     glRasterPos2f(100, 100)                 # outside the view volume: invalid
     glCopyPixels(0, 0, 16, 16, GL_COLOR)
     assert (ctx.image()[..., 0] == 255).all()
+
+
+def test_draw_pixels_stencil_index_and_bitmap_indices():
+    ctx = _ctx()
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glRasterPos2i(2, 2)
+    glDrawPixels(3, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, bytes([1, 2, 3, 4, 5, 6]))
+    glRasterPos2i(0, 6)
+    glDrawPixels(8, 1, GL_STENCIL_INDEX, GL_BITMAP, bytes([0b10100000]))
+    glFinish()
+    st = ctx.framebuffer.stencil
+    assert st[2:4, 2:5].tolist() == [[1, 2, 3], [4, 5, 6]]
+    assert st[6, :8].tolist() == [1, 0, 1, 0, 0, 0, 0, 0]
+    with pytest.raises(GLError) as e:
+        glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes(16))
+    assert e.value.err == GL_INVALID_OPERATION

@@ -4,8 +4,9 @@ glRasterPos*, glWindowPos*, glPixelZoom, glDrawPixels, glCopyPixels and glBitmap
 raster position is transformed exactly like a vertex (lighting, texgen and
 the texture matrix included); glDrawPixels and glBitmap then produce
 fragments that go through texturing, fog and the per-fragment operations
-like any primitive's.  Not supported: drawing STENCIL_INDEX or COLOR_INDEX
-images (INVALID_OPERATION, documented), pixel maps and scale/bias.
+like any primitive's; STENCIL_INDEX images go straight to the stencil buffer.
+Not supported: drawing COLOR_INDEX images (INVALID_OPERATION, documented),
+pixel maps and scale/bias.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import numpy as np
 from ..pipeline import draw as pipeline_draw
 from ..pipeline import pixel_transfer as PT
 from ..pipeline.fragments import VaryingLayout
-from ..pipeline.modes import PixelFormat
+from ..pipeline.modes import PixelFormat, PixelType
 from ..state.draw import draw_params
 from . import _check as V
 from . import _context as C
@@ -174,15 +175,18 @@ def glDrawPixels(width, height, format, type, pixels):
     w, h = V.integer(op, "width", width), V.integer(op, "height", height)
     if w < 0 or h < 0 or max(w, h) > V.GLSIZEI_MAX:
         return C.invalid_value(op, *args)
-    ft = check_format_type(op, args, format, type)
+    ft = check_format_type(op, args, format, type, allow_bitmap=True)
     if ft is None:
         return
     fmt, ptype = ft
-    if fmt in (PixelFormat.STENCIL_INDEX, PixelFormat.COLOR_INDEX):
-        return C.invalid_operation(op, *args, hint="texgl draws colour and depth images only")
+    if fmt == PixelFormat.COLOR_INDEX:
+        return C.invalid_operation(op, *args, hint="texgl has no colour-index images (no "
+                                   "GL_PIXEL_MAP_I_TO_* lookups yet)")
     ctx = C.current()
     st = ctx.state
     store = pixel_stores(st).unpack
+    if fmt == PixelFormat.STENCIL_INDEX:
+        return _draw_stencil(op, args, ctx, w, h, ptype, pixels, store)
     buf = pixel_bytes(pixels, array_dtype(ptype))
     need = PT.required_bytes(fmt, ptype, w, h, 1, store)
     if buf is None or buf.size < need:
@@ -277,6 +281,37 @@ def glCopyPixels(x, y, width, height, type):
         _draw_image(ctx, src, depth=True, origin=origin)
     else:
         _copy_stencil(ctx, fb.stencil[cy0:cy1, cx0:cx1].copy(), origin)
+
+
+def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
+    """glDrawPixels(GL_STENCIL_INDEX): the indices written to the stencil buffer at the
+    raster position, zoomed, within the scissor box and under the stencil write mask
+    (spec 3.6.4, 4.3.1); no fragments are made.  GL_BITMAP data gives indices 0 and 1."""
+    fb = ctx.framebuffer
+    if ptype == PixelType.BITMAP:
+        data = pixel_bytes(pixels, np.uint8)
+        need = _bitmap_bytes(w, h, store)
+    else:
+        data = pixel_bytes(pixels, array_dtype(ptype))
+        need = PT.required_bytes(PixelFormat.STENCIL_INDEX, ptype, w, h, 1, store)
+    if data is None or data.size < need:
+        return C.invalid_operation(op, *args, hint=f"pixel data is shorter than the {need} "
+                                   "bytes needed")
+    if not fb.has_stencil:
+        return C.invalid_operation(op, *args, hint="the context has no stencil buffer")
+    rp = ctx.state.raster_pos
+    if not rp.valid or w == 0 or h == 0:
+        return
+    if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
+        return
+    if ptype == PixelType.BITMAP:
+        idx = _bitmap_bits(data, w, h, store).astype(np.uint8)
+    else:
+        vals = PT.unpack_pixels(data, PixelFormat.STENCIL_INDEX, ptype, w, h, 1, store,
+                                normalized=False)[0][..., 0]
+        idx = (np.nan_to_num(vals).astype(np.int64) & 0xFF).astype(np.uint8)
+    fb.flush()                  # earlier draws' stencil results come first
+    _copy_stencil(ctx, idx, (0, 0))
 
 
 def _copy_stencil(ctx, src: np.ndarray, origin) -> None:

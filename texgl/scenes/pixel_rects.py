@@ -151,3 +151,34 @@ def copy_pixels_depth_stencil(GL, GLU):
     GL.glColor3f(0.9, 0.9, 0.9)
     GL.glRectf(0, 0, 64, 6)
     GL.glDisable(GL.GL_STENCIL_TEST)
+
+
+@scene(64, 64, tags=("pixels", "drawpixels", "stencil"))
+def draw_pixels_stencil_index(GL, GLU):
+    """glDrawPixels(GL_STENCIL_INDEX) of a ring (zoomed 2x, under a write mask and the scissor), shown by stencil-tested quads."""
+    ortho(GL, 64, 64)
+    GL.glClearColor(0.05, 0.05, 0.1, 1.0)
+    GL.glClearStencil(0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    y, x = np.mgrid[0:24, 0:24]
+    r = np.hypot(x - 11.5, y - 11.5)
+    ring = np.where(r < 6, 3, np.where(r < 11, 6, 0)).astype(np.uint8)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glRasterPos2i(2, 2)
+    GL.glDrawPixels(24, 24, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE, ring)
+    GL.glStencilMask(0x05)                         # 3 & 5 = 1, 6 & 5 = 4
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(30, 0, 30, 64)
+    GL.glPixelZoom(2.0, 1.25)
+    GL.glRasterPos2i(30, 30)
+    GL.glDrawPixels(24, 24, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE, ring)
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glDisable(GL.GL_SCISSOR_TEST)
+    GL.glStencilMask(0xFF)
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    for ref, color in ((3, (1.0, 0.5, 0.2)), (6, (0.2, 0.8, 1.0)), (1, (1.0, 1.0, 0.3)),
+                       (4, (0.8, 0.3, 1.0))):
+        GL.glStencilFunc(GL.GL_EQUAL, ref, 0xFF)
+        GL.glColor3f(*color)
+        GL.glRectf(0, 0, 64, 64)
+    GL.glDisable(GL.GL_STENCIL_TEST)
