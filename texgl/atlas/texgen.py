@@ -272,6 +272,154 @@ for i, mode in ((1, GL_NORMAL_MAP), (2, GL_REFLECTION_MAP)):
 ctx.save("normal_reflection_map.png")
 ''')
 
+SHADOW_MAP = Figure(
+    name="shadow_map",
+    title="Shadow mapping: projective texturing of the light's depth",
+    panels=("the light's view: its depth map", "the scene: lit where the depth test passes"),
+    columns=2,
+    text="""
+A shadow map (Williams, 1978; GL 1.4's ARB_depth_texture and ARB_shadow) is
+rendered in two passes.  First the scene is drawn from the light, and its
+depth buffer is copied into a `GL_DEPTH_COMPONENT` texture with
+`glCopyTexImage2D`.  A little polygon offset pushes that depth back, so that
+surfaces do not shadow themselves ("acne").  Left: that depth map, shown as
+a luminance texture.
+
+Then the scene is drawn from the eye.  `GL_EYE_LINEAR` texgen on s, t, r
+and q, with the eye planes given under the camera's view, generates each
+vertex's world position.  The texture matrix takes it into the light's clip
+space and then into [0, 1]: bias x light projection x light view.  With
+`GL_TEXTURE_COMPARE_MODE` set to `GL_COMPARE_R_TO_TEXTURE`, each fragment
+compares its own depth from the light, r/q, with the stored depth.  The
+texel is 1 where r/q <= D (lit) and 0 where something nearer the light
+covers it.  The scene is drawn twice: an ambient pass, then the light's
+diffuse and specular pass added with `glBlendFunc(GL_ONE, GL_ONE)` and
+`GL_EQUAL` depth, modulated by the comparison.  Right: the result.
+""",
+    code="""
+import texgl
+from texgl.GL import *
+from texgl.GLU import *
+from texgl.GLUT import *
+
+S = 256                                   # panel size in pixels
+M = 256                                   # the shadow map's size
+LIGHT = (3.0, 6.0, 2.5)
+ctx = texgl.Context(2 * S, S)
+
+def light_view():
+    gluPerspective(55.0, 1.0, 3.0, 14.0)
+    gluLookAt(*LIGHT, 0, 0, 0, 0, 1, 0)
+
+def scene():
+    q = gluNewQuadric()
+    glColor3f(0.85, 0.85, 0.75)
+    glNormal3f(0, 1, 0)
+    glBegin(GL_QUADS)                     # the ground
+    for x, z in ((-4, -4), (-4, 4), (4, 4), (4, -4)):
+        glVertex3f(x, 0, z)
+    glEnd()
+    glColor3f(0.9, 0.35, 0.2)
+    glPushMatrix()
+    glTranslatef(-0.6, 0.95, 0.0)
+    glFrontFace(GL_CW)                    # the teapot's patches wind clockwise
+    glutSolidTeapot(1.0)
+    glFrontFace(GL_CCW)
+    glPopMatrix()
+    glColor3f(0.25, 0.5, 0.9)
+    glPushMatrix()
+    glTranslatef(1.8, 0.7, 1.4)
+    gluSphere(q, 0.7, 32, 24)
+    glPopMatrix()
+
+glEnable(GL_DEPTH_TEST)
+glEnable(GL_COLOR_MATERIAL)
+glEnable(GL_NORMALIZE)
+
+# Pass 1: depth from the light, copied into a depth texture.
+glViewport(0, 0, M, M)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glMatrixMode(GL_PROJECTION)
+glLoadIdentity()
+gluPerspective(55.0, 1.0, 3.0, 14.0)
+glMatrixMode(GL_MODELVIEW)
+glLoadIdentity()
+gluLookAt(*LIGHT, 0, 0, 0, 0, 1, 0)
+glEnable(GL_POLYGON_OFFSET_FILL)
+glPolygonOffset(2.0, 4.0)
+scene()
+glDisable(GL_POLYGON_OFFSET_FILL)
+shadow = glGenTextures(1)
+glBindTexture(GL_TEXTURE_2D, shadow)
+glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, 0, M, M, 0)
+for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+    glTexParameteri(GL_TEXTURE_2D, pname, GL_LINEAR)
+for pname in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T):
+    glTexParameteri(GL_TEXTURE_2D, pname, GL_CLAMP_TO_EDGE)
+
+# Left panel: the depth map itself, as a luminance texture.
+glClearColor(0.1, 0.1, 0.14, 1)
+glViewport(0, 0, 2 * S, S)
+glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+glViewport(0, 0, S, S)
+glMatrixMode(GL_PROJECTION)
+glLoadIdentity()
+glMatrixMode(GL_MODELVIEW)
+glLoadIdentity()
+glEnable(GL_TEXTURE_2D)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+glBegin(GL_QUADS)
+for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+    glTexCoord2f(s, t)
+    glVertex2f(2 * s - 1, 2 * t - 1)
+glEnd()
+
+# Right panel: the scene from the eye.
+glViewport(S, 0, S, S)
+glMatrixMode(GL_PROJECTION)
+glLoadIdentity()
+gluPerspective(40.0, 1.0, 1.0, 30.0)
+glMatrixMode(GL_MODELVIEW)
+glLoadIdentity()
+gluLookAt(0.5, 5.0, 9.0, 0, 0.6, 0, 0, 1, 0)
+glLightfv(GL_LIGHT0, GL_POSITION, (*LIGHT, 1.0))
+glEnable(GL_LIGHTING)
+glEnable(GL_LIGHT0)
+# Eye planes given under the camera's view: s, t, r, q are world coordinates.
+for coord, cap, plane in ((GL_S, GL_TEXTURE_GEN_S, (1, 0, 0, 0)), (GL_T, GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
+                          (GL_R, GL_TEXTURE_GEN_R, (0, 0, 1, 0)), (GL_Q, GL_TEXTURE_GEN_Q, (0, 0, 0, 1))):
+    glTexGeni(coord, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR)
+    glTexGenfv(coord, GL_EYE_PLANE, plane)
+    glEnable(cap)
+glMatrixMode(GL_TEXTURE)                  # world -> the light's [0, 1] depth-map space
+glLoadIdentity()
+glTranslatef(0.5, 0.5, 0.5)
+glScalef(0.5, 0.5, 0.5)
+light_view()
+glMatrixMode(GL_MODELVIEW)
+glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE)
+glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+
+# The ambient pass, unshadowed ...
+glDisable(GL_TEXTURE_2D)
+glLightfv(GL_LIGHT0, GL_DIFFUSE, (0, 0, 0, 1))
+glLightfv(GL_LIGHT0, GL_SPECULAR, (0, 0, 0, 1))
+glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.3, 0.3, 0.35, 1))
+scene()
+# ... then the light's own contribution, where the comparison says lit.
+glLightfv(GL_LIGHT0, GL_DIFFUSE, (0.9, 0.9, 0.85, 1))
+glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+glEnable(GL_TEXTURE_2D)
+glEnable(GL_BLEND)
+glBlendFunc(GL_ONE, GL_ONE)
+glDepthFunc(GL_EQUAL)
+scene()
+
+ctx.save("shadow_map.png")
+""")
+
+
 CHAPTER = Chapter(
     key="texgen",
     title="Texture coordinate generation",
@@ -279,7 +427,7 @@ CHAPTER = Chapter(
 Instead of giving texture coordinates with every vertex, the GL can compute
 them from the vertex position or normal (glTexGen, spec section 2.11.4).
 Planes give stripes and projections; the sphere, normal and reflection maps
-give environment mapping.
+give environment mapping; projected from a light, planes give shadow maps.
 """,
-    figures=(TEXGEN_LINEAR, SPHERE_MAP, CUBE_TEXGEN),
+    figures=(TEXGEN_LINEAR, SPHERE_MAP, CUBE_TEXGEN, SHADOW_MAP),
 )
