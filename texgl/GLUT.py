@@ -11,9 +11,11 @@ control glutMainLoop), with input callbacks called as freeglut calls them
 ``texgl view``).  ``texgl run prog.py`` serves ``import OpenGL.GLUT`` from here.
 
 freeglut's seven bitmap fonts (glutBitmapCharacter, glutBitmapString,
-glutBitmapWidth, glutBitmapLength, glutBitmapHeight; :mod:`texgl.glut.fonts`).
+glutBitmapWidth, glutBitmapLength, glutBitmapHeight; :mod:`texgl.glut.fonts`)
+and its two stroke fonts (glutStrokeCharacter, glutStrokeString,
+glutStrokeWidth, glutStrokeLength, glutStrokeHeight; :mod:`texgl.glut.strokes`).
 
-Not provided: stroke fonts, subwindows,
+Not provided: subwindows,
 overlays, game mode, joysticks: those names exist (as in PyOpenGL) and raise
 NotImplementedError when called (docs/pyopengl_surface.md).
 """

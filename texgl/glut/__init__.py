@@ -3,7 +3,7 @@
 ``texgl.GLUT`` re-exports the entry points and constants under PyOpenGL's
 names; see :mod:`texgl.glut.window` (windows, callbacks, main loop),
 :mod:`texgl.glut.shapes` and :mod:`texgl.glut.teapot` (geometry),
-:mod:`texgl.glut.fonts` (bitmap fonts).
+:mod:`texgl.glut.fonts` (bitmap fonts), :mod:`texgl.glut.strokes` (stroke fonts).
 """
 
 from __future__ import annotations
@@ -12,14 +12,16 @@ import numpy as np
 
 from ..pipeline.linalg import rows_times
 
-from . import fonts, shapes, teapot, window
+from . import fonts, shapes, strokes, teapot, window
 from .geometry import Geometry, draw
 
-__all__ = ["entry_points", "CONSTANTS", "Geometry", "draw", "fonts", "shapes", "teapot", "window",
+__all__ = ["entry_points", "CONSTANTS", "Geometry", "draw", "fonts", "shapes", "strokes",
+           "teapot", "window",
            "set_classic_teapot"]
 
 CONSTANTS = dict(window.CONSTANTS)
 CONSTANTS.update(fonts.CONSTANTS)     # the GLUT_BITMAP_* font identifiers
+CONSTANTS.update(strokes.CONSTANTS)   # GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN
 
 #: Module switch: when True, glutSolidTeapot/glutWireTeapot draw the classic
 #: GLUT (evaluator) teapot instead of freeglut 3.x's.  See :func:`set_classic_teapot`.
@@ -262,6 +264,7 @@ def entry_points() -> dict:
     """Every glut* function, by name."""
     names = {n: f for n, f in vars(window).items() if n.startswith("glut") and callable(f)}
     names.update({n: f for n, f in vars(fonts).items() if n.startswith("glut") and callable(f)})
+    names.update({n: f for n, f in vars(strokes).items() if n.startswith("glut") and callable(f)})
     names.update({n: f for n, f in globals().items() if n.startswith("glut") and callable(f)})
     return names
 

@@ -21,6 +21,7 @@ context, glutInit or not (freeglut exits when glutInit was not called).
 
 from __future__ import annotations
 
+import ctypes
 import sys
 
 from . import font_data
@@ -136,6 +137,9 @@ def _bytes(string, op: str) -> bytes:
                 from None
     elif isinstance(string, (bytes, bytearray, memoryview)):
         data = bytes(string)
+    elif isinstance(string, (ctypes._Pointer, ctypes.c_char_p, ctypes.c_void_p)):
+        # PyOpenGL's form: a pointer to a NUL-terminated unsigned char string.
+        data = ctypes.string_at(string) if string else b""
     else:
         try:
             data = bytes(int(c) & 0xFF for c in string)

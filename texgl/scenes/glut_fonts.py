@@ -72,3 +72,51 @@ def glut_bitmap_fonts(GL, GLU):
     GL.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, _ARROW_LSB)
     GL.glPixelStorei(GL.GL_UNPACK_LSB_FIRST, GL.GL_FALSE)
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4)
+
+
+def _c_string(text: bytes):
+    """A pointer to a NUL-terminated unsigned char string: what PyOpenGL's
+    glutStrokeLength takes (its glutStrokeString takes bytes; texgl's take both)."""
+    import ctypes
+    buf = (ctypes.c_ubyte * (len(text) + 1))(*text, 0)
+    _KEEP.append(buf)
+    return ctypes.cast(buf, ctypes.POINTER(ctypes.c_ubyte))
+
+
+_KEEP = []
+
+
+@scene(width=192, height=128, tags=("glut", "line"))
+def glut_stroke_fonts(GL, GLU):
+    """freeglut's two stroke fonts: glutStrokeString with a newline (Roman, scaled and rotated), glutStrokeCharacter (Mono Roman), widths and lengths used to centre a line."""
+    G = glut_for(GL)
+    GL.glClearColor(0.08, 0.08, 0.12, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _pixel_ortho(GL, 192, 128)
+    roman, mono = G.GLUT_STROKE_ROMAN, G.GLUT_STROKE_MONO_ROMAN
+    GL.glColor3f(1.0, 0.9, 0.3)
+    GL.glPushMatrix()
+    GL.glTranslatef(4.3, 96.4, 0.0)
+    GL.glScalef(0.16, 0.16, 1.0)
+    G.glutStrokeString(roman, b"Stroke fonts\nAbg 0123")
+    GL.glPopMatrix()
+    GL.glColor3f(0.5, 0.9, 1.0)
+    GL.glPushMatrix()
+    GL.glTranslatef(6.2, 20.7, 0.0)
+    GL.glRotatef(12.0, 0.0, 0.0, 1.0)
+    GL.glScalef(0.14, 0.2, 1.0)
+    for c in b"Mono{}":
+        G.glutStrokeCharacter(mono, c)
+    GL.glPopMatrix()
+    # Centred with glutStrokeLength; a bar as wide as glutStrokeWidth('W') under it.
+    text = b"centred"
+    scale = 0.12
+    width = G.glutStrokeLength(roman, _c_string(text)) * scale
+    GL.glColor3f(1.0, 0.5, 0.8)
+    GL.glPushMatrix()
+    GL.glTranslatef(144.0 - width / 2, 40.3, 0.0)
+    GL.glScalef(scale, scale, 1.0)
+    G.glutStrokeString(roman, text)
+    GL.glPopMatrix()
+    GL.glRectf(144.0 - width / 2, 34.0, 144.0 - width / 2 + G.glutStrokeWidth(roman, ord("W")) * scale,
+               36.0)
