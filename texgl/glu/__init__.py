@@ -19,6 +19,8 @@ from .mipmap import (  # noqa: E402  (libutil/mipmap.c)
 )
 __all__ += ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps",
             "gluBuild2DMipmapLevels", "gluScaleImage"]
+from .mipmap3d import gluBuild3DMipmapLevels, gluBuild3DMipmaps  # noqa: E402
+__all__ += ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
 
 
 def _install_guards() -> None:
@@ -27,13 +29,13 @@ def _install_guards() -> None:
     import sys
 
     from ..gl._guard import install
-    from . import errors, matrix, mipmap, project, quadric
-    for mod in (matrix, project, errors, quadric, mipmap):
+    from . import errors, matrix, mipmap, mipmap3d, project, quadric
+    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
         install(mod, prefixes=("glu",))
     this = sys.modules[__name__]
     for name in __all__:
         if name.startswith("glu"):
-            for mod in (matrix, project, errors, quadric, mipmap):
+            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
                 if name in vars(mod):
                     setattr(this, name, getattr(mod, name))
                     break

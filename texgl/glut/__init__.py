@@ -144,6 +144,33 @@ def glutWireCube(size):
     draw(shapes.cube(_real(size, "glutWireCube"), True), "glutWireCube")
 
 
+def _sponge(op, num_levels, offset, scale, wire):
+    levels = _int(num_levels, op, "num_levels")
+    try:
+        off = tuple(float(c) for c in offset)
+    except (TypeError, ValueError):
+        raise TypeError(f"{op} expects offset as 3 numbers, got {offset!r}") from None
+    if len(off) != 3:
+        raise TypeError(f"{op} expects offset as 3 numbers, got {offset!r}")
+    # freeglut mallocs 4**levels tetrahedra: the memory budget decides (GL_OUT_OF_MEMORY).
+    from ..gl import _check as V
+    verts = 12 * 4 ** min(max(levels, 0), 40)
+    if not V.fits(op, (num_levels, offset, scale), verts * V.VERTEX_BYTES,
+                  f"a sponge of {verts} vertices"):
+        return
+    draw(shapes.sierpinski_sponge(levels, off, _real(scale, op), wire), op)
+
+
+def glutSolidSierpinskiSponge(num_levels, offset, scale):
+    """freeglut's Sierpinski sponge: 4**num_levels tetrahedra (``offset``: 3 doubles)."""
+    _sponge("glutSolidSierpinskiSponge", num_levels, offset, scale, False)
+
+
+def glutWireSierpinskiSponge(num_levels, offset, scale):
+    """The sponge's faces as line loops."""
+    _sponge("glutWireSierpinskiSponge", num_levels, offset, scale, True)
+
+
 def _polyhedron_pair(name, title):
     def solid():
         draw(shapes.polyhedron(name, False), f"glutSolid{title}")

@@ -412,6 +412,38 @@ def polyhedron(name: str, wire: bool) -> Geometry:
     return Geometry(vertices, normals, None, parts)
 
 
+def sierpinski_sponge(levels: int, offset: tuple, scale: float, wire: bool) -> Geometry:
+    """glutSolidSierpinskiSponge / glutWireSierpinskiSponge (fghSierpinskiSpongeGenerate).
+
+    Level 0 is freeglut's tetrahedron scaled by ``scale`` at ``offset``; each
+    level puts four half-size sponges at the offsets + scale/2 x the
+    tetrahedron's vertices.  The offsets are double and the scale and the
+    vertices float, as freeglut keeps them (its per-level offsets avoid
+    accumulating roundoff).  ``levels`` < 0 draws nothing.
+    """
+    v = np.asarray(_TETRA_V, f32)
+    n = np.asarray(_TETRA_N, f32)
+    vi = np.asarray(_TETRA_VI, np.int64)
+    offsets = np.asarray(offset, np.float64).reshape(1, 3)
+    s = f32(scale)
+    for _ in range(max(levels, 0)):
+        s = f32(s / 2.0)
+        # Sub-sponge i of each sponge: offset + scale * vertex i (in double).
+        offsets = (offsets[:, None, :] + np.float64(s) * v[None, :, :].astype(np.float64)
+                   ).reshape(-1, 3)
+    if levels < 0:
+        offsets = offsets[:0]
+    corners = v[vi.reshape(-1)]                                    # (12, 3) per tetrahedron
+    vertices = (offsets.astype(f32)[:, None, :] + s * corners[None, :, :]).reshape(-1, 3)
+    normals = np.tile(np.repeat(n, 3, axis=0), (offsets.shape[0], 1))
+    faces = offsets.shape[0] * 4
+    if wire:
+        parts = [(Primitive.LINE_LOOP, np.arange(3 * f, 3 * f + 3)) for f in range(faces)]
+    else:
+        parts = [(Primitive.TRIANGLES, np.arange(3 * faces))]
+    return Geometry(vertices.astype(f32), normals.astype(f32), None, parts)
+
+
 @lru_cache(maxsize=32)
 def cube(size: float, wire: bool) -> Geometry:
     """glutSolidCube / glutWireCube: the unit cube table scaled by (float)size."""

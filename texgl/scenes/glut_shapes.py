@@ -305,3 +305,16 @@ def glut_translucent_shapes(GL, GLU):
     _place(GL, 0.03, 0.02, (0.95, 0.45, 0.3, 0.55), 71.0, 13.0)
     G.glutSolidSphere(0.8, 16, 11)
     GL.glDepthMask(GL.GL_TRUE)
+
+
+@scene(128, 64, tags=TAGS + ("lighting", "lines"))
+def glut_sierpinski_sponge(GL, GLU):
+    """glutSolidSierpinskiSponge (3 levels, lit) and glutWireSierpinskiSponge (2 levels) with offsets and scales."""
+    _view(GL, GLU, 128, 64)
+    G = _glut(GL)
+    _light(GL)
+    _place(GL, -1.6, 0.0, _COLORS[0], 25.0, 30.0)
+    G.glutSolidSierpinskiSponge(3, (0.1, -0.05, 0.0), 1.3)
+    GL.glDisable(GL.GL_LIGHTING)
+    _place(GL, 1.6, 0.0, _COLORS[2], -35.0, 20.0)
+    G.glutWireSierpinskiSponge(2, (0.0, 0.0, 0.0), 1.2)

@@ -602,3 +602,53 @@ def sphere_mipmapped(GL, GLU):
     GLU.gluQuadricTexture(q, GL.GL_TRUE)
     GLU.gluSphere(q, 1.6, 24, 16)
     GLU.gluDeleteQuadric(q)
+
+
+def _volume(w, h, d, seed):
+    """A smooth RGB volume with some fine detail (so every level differs)."""
+    z, y, x = np.mgrid[0:d, 0:h, 0:w].astype(np.float64)
+    rng = np.random.default_rng(seed)
+    r = 0.5 + 0.5 * np.sin(x * 0.9 + z * 0.4)
+    g = 0.5 + 0.5 * np.cos(y * 1.3 - z * 0.7)
+    b = rng.random((d, h, w))
+    return (np.stack([r, g, b], -1) * 255).round().astype(np.uint8)
+
+
+@scene(96, 64, tags=("texture", "mipmap", "texture_3d", "glu"))
+def glu_build_3d_mipmaps(GL, GLU):
+    """gluBuild3DMipmaps of a 16^3 and a 12x10x6 (rescaled) volume, and gluBuild3DMipmapLevels 1..3, minified trilinearly."""
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, 96, 0, 64, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glEnable(GL.GL_TEXTURE_3D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    cases = ((16, 16, 16, None), (12, 10, 6, None), (16, 16, 16, (1, 1, 3)))
+    for i, (w, h, d, lv) in enumerate(cases):
+        GL.glBindTexture(GL.GL_TEXTURE_3D, GL.glGenTextures(1))
+        data = _volume(w, h, d, i)
+        if lv is None:
+            GLU.gluBuild3DMipmaps(GL.GL_TEXTURE_3D, GL.GL_RGB, w, h, d, GL.GL_RGB,
+                                  GL.GL_UNSIGNED_BYTE, data)
+        else:
+            GLU.gluBuild3DMipmapLevels(GL.GL_TEXTURE_3D, GL.GL_RGB, w, h, d, GL.GL_RGB,
+                                       GL.GL_UNSIGNED_BYTE, *lv, data)
+            GL.glTexParameteri(GL.GL_TEXTURE_3D, GL.GL_TEXTURE_BASE_LEVEL, 1)
+            GL.glTexParameteri(GL.GL_TEXTURE_3D, GL.GL_TEXTURE_MAX_LEVEL, 3)
+        GL.glTexParameteri(GL.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR_MIPMAP_LINEAR)
+        x0 = 2 + 32 * i
+        GL.glBegin(GL.GL_QUADS)             # repeats 3x across 28 pixels: minified
+        for s, t, x, y in ((0, 0, x0, 2), (3, 0, x0 + 28, 2), (3, 3, x0 + 28, 30), (0, 3, x0, 30)):
+            GL.glTexCoord3f(s, t, 0.3 + 0.1 * s)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+        GL.glBegin(GL.GL_QUADS)             # and 1:1-ish above
+        for s, t, x, y in ((0, 0, x0, 34), (1, 0, x0 + 28, 34), (1, 1, x0 + 28, 62), (0, 1, x0, 62)):
+            GL.glTexCoord3f(s, t, 0.6)
+            GL.glVertex2f(x, y)
+        GL.glEnd()
+    GL.glDisable(GL.GL_TEXTURE_3D)
