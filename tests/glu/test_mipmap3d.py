@@ -27,8 +27,8 @@ def test_every_level_is_uploaded_down_to_1x1x1():
              for lv in range(6)]
     assert sizes == [(16, 8, 4), (8, 4, 2), (4, 2, 1), (2, 1, 1), (1, 1, 1), (0, 0, 0)]
     got = glGetTexImage(GL_TEXTURE_3D, 4, GL_RGB, GL_UNSIGNED_BYTE)
-    assert bytes(np.asarray(got, np.uint8).reshape(-1)) if not isinstance(got, bytes) \
-        else got == bytes([200, 200, 200])
+    raw = got if isinstance(got, bytes) else np.asarray(got, np.uint8).tobytes()
+    assert raw == bytes([200, 200, 200])
 
 
 def test_levels_variant_and_errors():
