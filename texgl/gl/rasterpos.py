@@ -46,6 +46,9 @@ def _set_raster(op, x, y, z, w):
         rp.distance = float(attrs[VaryingLayout.FOG])
         rp.texcoords = (tuple(float(c) for c in attrs[VaryingLayout.texcoord(0)])
                         if params.units else st.current.texcoords[0])
+    if st.selection.mode == "select":
+        from .selection import raster_position
+        raster_position(ctx)
 
 
 def _make_raster_pos(n, suffix):
@@ -86,6 +89,9 @@ def _make_window_pos(n, suffix):
         rp.distance = 0.0
         rp.texcoords = tuple(cur.texcoords[0])
         rp.attrs = None              # built from the current values when used
+        if st.selection.mode == "select":
+            from .selection import raster_position
+            raster_position(C.current())
 
     def vector(v):
         scalar(*_vector(name + "v", v, n))
@@ -186,12 +192,16 @@ def glDrawPixels(width, height, format, type, pixels):
     st = ctx.state
     store = pixel_stores(st).unpack
     if fmt == PixelFormat.STENCIL_INDEX:
+        if _not_rendering(ctx, "DRAW_PIXEL"):
+            return
         return _draw_stencil(op, args, ctx, w, h, ptype, pixels, store)
     buf = pixel_bytes(pixels, array_dtype(ptype))
     need = PT.required_bytes(fmt, ptype, w, h, 1, store)
     if buf is None or buf.size < need:
         return C.invalid_operation(op, *args, hint=f"pixel data is shorter than the {need} bytes needed")
     rp = st.raster_pos
+    if _not_rendering(ctx, "DRAW_PIXEL"):
+        return
     if not rp.valid or w == 0 or h == 0:
         return                                   # spec 2.13: nothing is drawn
     xr, yr, zr = rp.window[:3]
@@ -264,6 +274,8 @@ def glCopyPixels(x, y, width, height, type):
     if (kind == "depth" and not fb.has_depth) or (kind == "stencil" and not fb.has_stencil):
         return C.invalid_operation(op, *args, hint=f"the context has no {kind} buffer")
     rp = ctx.state.raster_pos
+    if _not_rendering(ctx, "COPY_PIXEL"):
+        return
     if not rp.valid:
         return
     # Clip the source to the framebuffer.
@@ -281,6 +293,15 @@ def glCopyPixels(x, y, width, height, type):
         _draw_image(ctx, src, depth=True, origin=origin)
     else:
         _copy_stencil(ctx, fb.stencil[cy0:cy1, cx0:cx1].copy(), origin)
+
+
+def _not_rendering(ctx, token: str) -> bool:
+    """Outside GL_RENDER a pixel rectangle only reports itself (gl/selection.py)."""
+    if ctx.state.selection.mode == "render":
+        return False
+    from . import selection
+    from ..pipeline import selection as SEL
+    return selection.pixel_rectangle(ctx, getattr(SEL, f"{token}_TOKEN"))
 
 
 def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
@@ -395,6 +416,8 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
     xr, yr, zr = rp.window[:3]
     jj, ii = np.nonzero(bits) if bits is not None else (np.empty(0, int), np.empty(0, int))
     fx, fy = xr - xo, yr - yo
+    if _not_rendering(ctx, "BITMAP"):
+        ii = ii[:0]                  # reported, not drawn; the position still advances
     if len(ii) and math.isfinite(fx) and math.isfinite(fy):
         x0, y0 = math.floor(fx), math.floor(fy)
         with np.errstate(all="ignore"):

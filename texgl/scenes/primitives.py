@@ -627,3 +627,126 @@ def polygon_stipple_patterns(GL, GLU):
     GL.glEnd()
     GL.glPointSize(1.0)
     GL.glDisable(GL.GL_POLYGON_STIPPLE)
+
+
+def _pick_objects(GL, GLU):
+    """Named objects for the selection scene: a quad, a triangle fan, lines, points,
+    a culled back face and one outside the view."""
+    GL.glInitNames()
+    GL.glPushName(0)
+    GL.glLoadName(10)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y, z in ((-0.9, -0.9, 0.2), (-0.2, -0.9, 0.6), (-0.2, -0.2, 0.6), (-0.9, -0.2, 0.2)):
+        GL.glVertex3f(x, y, z)
+    GL.glEnd()
+    GL.glLoadName(20)
+    GL.glPushName(21)                        # two names on the stack
+    GL.glBegin(GL.GL_TRIANGLE_FAN)
+    for x, y, z in ((0.5, 0.5, -0.3), (0.9, 0.5, -0.1), (0.8, 0.9, 0.0), (0.4, 0.95, -0.6)):
+        GL.glVertex3f(x, y, z)
+    GL.glEnd()
+    GL.glPopName()
+    GL.glLoadName(30)
+    GL.glBegin(GL.GL_LINES)                  # crosses the right clip plane: clipped
+    GL.glVertex3f(0.3, -0.5, 0.4)
+    GL.glVertex3f(1.8, -0.8, -0.4)
+    GL.glEnd()
+    GL.glLoadName(40)
+    GL.glBegin(GL.GL_POINTS)
+    GL.glVertex3f(-0.5, 0.5, 0.9)
+    GL.glVertex3f(-0.6, 0.6, -0.7)
+    GL.glEnd()
+    GL.glLoadName(50)
+    GL.glEnable(GL.GL_CULL_FACE)             # a back face: culled, no hit
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glVertex3f(0.0, 0.0, 0.0)
+    GL.glVertex3f(0.0, 0.3, 0.0)
+    GL.glVertex3f(0.3, 0.0, 0.0)
+    GL.glEnd()
+    GL.glDisable(GL.GL_CULL_FACE)
+    GL.glLoadName(60)
+    GL.glBegin(GL.GL_TRIANGLES)              # outside the view volume: no hit
+    GL.glVertex3f(2.0, 2.0, 0.0)
+    GL.glVertex3f(3.0, 2.0, 0.0)
+    GL.glVertex3f(2.0, 3.0, 0.0)
+    GL.glEnd()
+    GL.glLoadName(70)
+    GL.glRasterPos3f(-0.1, 0.1, 0.5)         # a valid raster position is a hit too
+
+
+@scene(96, 64, tags=("selection",))
+def selection_hit_records(GL, GLU):
+    """glRenderMode(GL_SELECT) over named primitives (clipped, culled, outside, raster position); each hit record is then drawn: a bar per record, its length the min depth, its colour the names."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(-1, 1, -1, 1, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glSelectBuffer(128)
+    GL.glRenderMode(GL.GL_SELECT)
+    _pick_objects(GL, GLU)
+    records = list(GL.glRenderMode(GL.GL_RENDER))
+    GL.glClearColor(0.05, 0.05, 0.08, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    ortho(GL, 96, 64)
+    for i, rec in enumerate(records):
+        near, far, names = rec[0], rec[1], list(rec[2])
+        GL.glColor3f((names[0] % 7) / 6.0, len(names) / 2.0, (names[-1] % 5) / 4.0)
+        GL.glRectf(2, 2 + 7 * i, 2 + 90 * near, 5 + 7 * i)
+        GL.glColor3f(0.9, 0.9, 0.9)
+        GL.glRectf(2 + 90 * far, 5 + 7 * i, 3 + 90 * far, 8 + 7 * i)
+
+
+@scene(96, 96, tags=("feedback",))
+def feedback_tokens_redrawn(GL, GLU):
+    """glRenderMode(GL_FEEDBACK) with GL_3D_COLOR of clipped, lit-colour primitives and glPassThrough; the records are then redrawn from their window coordinates and colours."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(50.0, 1.0, 0.5, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -3.0)
+    GL.glRotatef(25.0, 1.0, 0.3, 0.0)
+    GL.glFeedbackBuffer(1024, GL.GL_3D_COLOR)
+    GL.glRenderMode(GL.GL_FEEDBACK)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for c, v in (((1, 0, 0), (-1.5, -1, 0)), ((0, 1, 0), (1, -1, 0.5)), ((0, 0, 1), (0, 1.2, -0.5))):
+        GL.glColor3f(*c)
+        GL.glVertex3f(*v)
+    GL.glEnd()
+    GL.glPassThrough(42.0)
+    GL.glColor3f(1.0, 1.0, 0.2)
+    GL.glBegin(GL.GL_LINE_STRIP)
+    for v in ((-1.2, 1.0, 0.3), (0.0, 1.5, 0.0), (2.5, 0.8, -0.2)):
+        GL.glVertex3f(*v)
+    GL.glEnd()
+    GL.glBegin(GL.GL_POINTS)
+    GL.glColor3f(0.2, 1.0, 1.0)
+    GL.glVertex3f(0.3, -0.2, 0.8)
+    GL.glEnd()
+    records = list(GL.glRenderMode(GL.GL_RENDER))
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    ortho(GL, 96, 96)
+    GL.glPointSize(3.0)
+    for rec in records:
+        token = int(rec[0])
+        if token == GL.GL_PASS_THROUGH_TOKEN:
+            GL.glColor3f(1.0, 1.0, 1.0)
+            GL.glRectf(0, 0, float(rec[1]) / 4.0, 3)
+            continue
+        verts = rec[1:]
+        if token == GL.GL_POLYGON_TOKEN:
+            verts = rec[1:]
+            prim = GL.GL_POLYGON
+        elif token in (GL.GL_LINE_TOKEN, GL.GL_LINE_RESET_TOKEN):
+            prim = GL.GL_LINES
+        else:
+            prim = GL.GL_POINTS
+        GL.glBegin(prim)
+        for v in verts:
+            GL.glColor4f(*[float(c) for c in v.color])
+            x, y = float(v.vertex[0]), float(v.vertex[1])
+            GL.glVertex3f(x, y, 0.0)
+        GL.glEnd()
+    GL.glPointSize(1.0)

@@ -247,9 +247,8 @@ def draw_runs(ctx, runs, positions: np.ndarray, records: np.ndarray) -> None:
     ``records`` float32 (n, w), in order."""
     for kind, modes, starts, rows in runs:
         params = draw_params(ctx)
-        pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts,
-                                 np.ascontiguousarray(positions[rows], np.float64),
-                                 _wide_enough(records[rows], params), params)
+        _dispatch(ctx, kind, modes, starts, np.ascontiguousarray(positions[rows], np.float64),
+                  _wide_enough(records[rows], params), params)
 
 
 def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
@@ -260,9 +259,17 @@ def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
         return
     params = draw_params(ctx)
     modes, starts = _one_segment(int(mode), n)
-    pipeline_draw.draw_batch(ctx.framebuffer, _KIND.get(mode, 2), modes, starts,
-                             np.ascontiguousarray(positions, np.float64),
-                             _wide_enough(records, params), params)
+    _dispatch(ctx, _KIND.get(mode, 2), modes, starts, np.ascontiguousarray(positions, np.float64),
+              _wide_enough(records, params), params)
+
+
+def _dispatch(ctx, kind, modes, starts, positions, records, params) -> None:
+    """Rasterize the batch, or in GL_SELECT / GL_FEEDBACK mode report its primitives."""
+    if ctx.state.selection.mode != "render":
+        from ..gl import selection
+        selection.draw_batch(ctx, kind, modes, starts, positions, records, params)
+        return
+    pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts, positions, records, params)
 
 
 _SEGMENTS: dict = {}

@@ -232,6 +232,47 @@ class BufferState:
         self.next_name = 1
 
 
+class SelectionState:
+    """glRenderMode's selection and feedback state (spec 5.2, 5.3).
+
+    Attributes
+    ----------
+    mode : str
+        ``"render"``, ``"select"`` or ``"feedback"``.
+    select_buffer : ndarray of uint32 or None
+        glSelectBuffer's array (written in place), ``select_size`` its size.
+    names : list of int
+        The name stack.
+    hit, hit_min, hit_max : bool, float, float
+        Whether a primitive hit since the last record, and its depth range.
+    hits, select_used, select_overflow : int, int, bool
+        Records written, words written, and whether some did not fit.
+    feedback_buffer, feedback_size, feedback_type, feedback_used, feedback_overflow
+        glFeedbackBuffer's array (float32), its size, the vertex type
+        ("2d", "3d", "3d_color", "3d_color_texture", "4d_color_texture"),
+        values written, overflow.
+    """
+
+    MAX_NAME_STACK_DEPTH = 64
+
+    def __init__(self):
+        self.mode = "render"
+        self.select_buffer = None
+        self.select_size = 0
+        self.names = []
+        self.hit = False
+        self.hit_min = 1.0
+        self.hit_max = 0.0
+        self.hits = 0
+        self.select_used = 0
+        self.select_overflow = False
+        self.feedback_buffer = None
+        self.feedback_size = 0
+        self.feedback_type = None
+        self.feedback_used = 0
+        self.feedback_overflow = False
+
+
 class PixelStoreState:
     """GL_PACK_* and GL_UNPACK_* (spec table 6.17) as two frozen PixelStore values."""
 
@@ -323,6 +364,7 @@ class GLState:
         self.pixel_store = PixelStoreState()
         self.buffers = BufferState()
         self.raster_pos = RasterPosState()
+        self.selection = SelectionState()     # glRenderMode (spec 5.2, 5.3)
         self.error = 0                    # first unreported GL error (spec 2.5)
         self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd
         self.batch: ImmediateBatch | None = None   # not None between glBegin/glEnd
