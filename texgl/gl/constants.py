@@ -47,6 +47,12 @@ TEXGL_VALUES = {
     "GL_NORMAL_MAP_TEXGL": 0x7FF21,
 }
 
-CONSTANTS = {name: GLenum(name, value) for name, value in {**VALUES, **TEXGL_VALUES}.items()}
+#: ARB_point_sprite / GL 2.0 point sprite names texgl implements (PyOpenGL's values).
+POINT_SPRITE_VALUES = {"GL_POINT_SPRITE": 0x8861, "GL_COORD_REPLACE": 0x8862,
+                       "GL_POINT_SPRITE_COORD_ORIGIN": 0x8CA0, "GL_LOWER_LEFT": 0x8CA1,
+                       "GL_UPPER_LEFT": 0x8CA2}
+
+CONSTANTS = {name: GLenum(name, value)
+             for name, value in {**VALUES, **POINT_SPRITE_VALUES, **TEXGL_VALUES}.items()}
 globals().update(CONSTANTS)
 __all__ = sorted(CONSTANTS)

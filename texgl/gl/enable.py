@@ -19,6 +19,7 @@ _CAPS = {
     K.GL_FOG: ("fog", "enabled"),
     K.GL_CULL_FACE: ("raster", "cull_face_enabled"),
     K.GL_LINE_STIPPLE: ("raster", "line_stipple"),
+    K.GL_POINT_SPRITE: ("raster", "point_sprite"),
     K.GL_POLYGON_STIPPLE: ("raster", "poly_stipple"),
     K.GL_POLYGON_OFFSET_FILL: ("raster", "polygon_offset_fill"),
     K.GL_POLYGON_OFFSET_LINE: ("raster", "polygon_offset_line"),

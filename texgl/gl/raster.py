@@ -83,6 +83,60 @@ def glGetPolygonStipple(mask=None):
     return out
 
 
+_POINT_SCALARS = {int(K.GL_POINT_SIZE_MIN): "point_size_min",
+                  int(K.GL_POINT_SIZE_MAX): "point_size_max",
+                  int(K.GL_POINT_FADE_THRESHOLD_SIZE): "point_fade_threshold_size"}
+_ORIGINS = {int(K.GL_UPPER_LEFT): "upper_left", int(K.GL_LOWER_LEFT): "lower_left"}
+
+
+def _point_parameter(op, pname, values) -> None:
+    """glPointParameter* (GL 1.4 spec 3.3, 2.0's POINT_SPRITE_COORD_ORIGIN)."""
+    args = (pname, values if len(values) != 1 else values[0])
+    if not C.outside_begin_end(op, args):
+        return
+    r = C.current().state.raster
+    p = int(pname)
+    if p in _POINT_SCALARS:
+        v = float(values[0])
+        if not v >= 0.0:
+            return C.invalid_value(op, *args, hint="point sizes and the fade threshold are >= 0")
+        if p == int(K.GL_POINT_FADE_THRESHOLD_SIZE) and v != 1.0:
+            import warnings
+            warnings.warn("texgl does not fade points below GL_POINT_FADE_THRESHOLD_SIZE; "
+                          "smaller attenuated points keep their size and alpha",
+                          RuntimeWarning, stacklevel=4)
+        setattr(r, _POINT_SCALARS[p], v)
+    elif p == int(K.GL_POINT_DISTANCE_ATTENUATION):
+        if len(values) < 3:
+            return C.invalid_value(op, *args, hint="GL_POINT_DISTANCE_ATTENUATION needs 3 values")
+        r.point_distance_attenuation = tuple(float(v) for v in values[:3])
+    elif p == int(K.GL_POINT_SPRITE_COORD_ORIGIN):
+        origin = _ORIGINS.get(int(values[0]))
+        if origin is None:
+            return C.invalid_value(op, *args, hint="GL_UPPER_LEFT or GL_LOWER_LEFT")
+        r.point_sprite_coord_origin = origin
+    else:
+        return C.invalid_enum(op, *args, hint="bad pname")
+
+
+def glPointParameterf(pname, param):
+    _point_parameter("glPointParameterf", pname, [float(param)])
+
+
+def glPointParameteri(pname, param):
+    _point_parameter("glPointParameteri", pname, [int(param)])
+
+
+def glPointParameterfv(pname, params):
+    from ._arrays import _flat
+    _point_parameter("glPointParameterfv", pname, [float(v) for v in _flat(params)])
+
+
+def glPointParameteriv(pname, params):
+    from ._arrays import _flat
+    _point_parameter("glPointParameteriv", pname, [int(v) for v in _flat(params)])
+
+
 def glCullFace(mode):
     if not C.outside_begin_end("glCullFace", (mode,)):
         return
@@ -151,6 +205,12 @@ getters(_hint_getters)
 getters({
     K.GL_POINT_SIZE: lambda st: st.raster.point_size,
     K.GL_LINE_WIDTH: lambda st: st.raster.line_width,
+    K.GL_POINT_SIZE_MIN: lambda st: st.raster.point_size_min,
+    K.GL_POINT_SIZE_MAX: lambda st: st.raster.point_size_max,
+    K.GL_POINT_FADE_THRESHOLD_SIZE: lambda st: st.raster.point_fade_threshold_size,
+    K.GL_POINT_DISTANCE_ATTENUATION: lambda st: tuple(st.raster.point_distance_attenuation),
+    K.GL_POINT_SPRITE_COORD_ORIGIN: lambda st: {v: k for k, v in _ORIGINS.items()}[
+        st.raster.point_sprite_coord_origin],
     K.GL_LINE_STIPPLE_PATTERN: lambda st: st.raster.line_stipple_pattern,
     K.GL_LINE_STIPPLE_REPEAT: lambda st: st.raster.line_stipple_factor,
     K.GL_CULL_FACE_MODE: lambda st: D.FACE_ENUM[st.raster.cull_face],

@@ -4,7 +4,7 @@ Targets: GL_TEXTURE_ENV (mode, colour, the ARB/EXT_texture_env_combine
 state, with the ARB_texture_env_crossbar TEXTUREn sources) and
 GL_TEXTURE_FILTER_CONTROL (GL_TEXTURE_LOD_BIAS, EXT_texture_lod_bias).  The
 _ARB/_EXT token aliases share their values, so they need no extra code.
-GL_POINT_SPRITE is not supported yet (INVALID_ENUM).
+GL_POINT_SPRITE takes GL_COORD_REPLACE (ARB_point_sprite).
 
 Validation follows Mesa texenv.c: an unknown target, pname or enum value
 is INVALID_ENUM; RGB_SCALE / ALPHA_SCALE other than 1, 2, 4 is
@@ -24,6 +24,8 @@ from . import constants as K
 from ._arrays import _flat
 
 _ENV = int(K.GL_TEXTURE_ENV)
+_POINT_SPRITE = int(K.GL_POINT_SPRITE)
+_COORD_REPLACE = int(K.GL_COORD_REPLACE)
 _FILTER_CONTROL = int(K.GL_TEXTURE_FILTER_CONTROL)
 
 _MODES = {int(K.GL_REPLACE): EnvMode.REPLACE, int(K.GL_MODULATE): EnvMode.MODULATE,
@@ -117,6 +119,11 @@ def _tex_env(op, target, pname, values, from_ints):
             return C.invalid_enum(op, *args, hint="bad pname")
         _set(unit, "lod_bias", float(values[0]))
         return
+    if t == _POINT_SPRITE:
+        if p != _COORD_REPLACE:
+            return C.invalid_enum(op, *args, hint="GL_POINT_SPRITE takes GL_COORD_REPLACE")
+        _set(unit, "coord_replace", bool(values[0]))
+        return
     if t != _ENV:
         return C.invalid_enum(op, *args, hint="bad target")
     if p == _COLOR_P:
@@ -197,6 +204,8 @@ def _env_value(unit, t, p):
     """(value, kind) with kind 'enum', 'float' or 'color'; (None, None) if invalid."""
     if t == _FILTER_CONTROL:
         return (unit.lod_bias, "float") if p == _LOD_BIAS else (None, None)
+    if t == _POINT_SPRITE:
+        return (int(unit.coord_replace), "enum") if p == _COORD_REPLACE else (None, None)
     if t != _ENV:
         return None, "target"
     if p == _MODE_P:

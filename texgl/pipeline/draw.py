@@ -88,10 +88,14 @@ class DrawParams:
     line_stipple: tuple | None = None
     # Polygon stipple (spec 3.5.2): 32 row words, None when GL_POLYGON_STIPPLE is off.
     polygon_stipple: tuple | None = None
+    # Point parameters and sprites (GL 1.4 3.3, ARB_point_sprite): PointParams, or None
+    # for plain points of ``point_size``.
+    points: object = None
     # Derived once per state (the state layer reuses a DrawParams until the
     # state changes; the matrices are filled in per draw):
     _backend: object = field(default=None, repr=False, compare=False)    # BackendState
     _backend_unstippled: object = field(default=None, repr=False, compare=False)
+    _point_params: object = field(default=None, repr=False, compare=False)
     _static: object = field(default=None, repr=False, compare=False)     # front-end constants
     _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
 
@@ -120,7 +124,7 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     polygons = kind == 2                 # draw kinds: 0 points, 1 lines, 2 polygons
     row = scene.state_row(backend_state(params, fb, polygons))
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
-            float(params.point_size), params.fb_height, fb.width, _KIND_CODES)
+            point_params(params), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
                        scene.info, scene.box, scene.planes, _links(kind, params))
     if n < 0:
@@ -132,6 +136,69 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     scene.commit(n, words)
 
 
+@dataclass(frozen=True)
+class PointParams:
+    """GL 1.4 point parameters and ARB_point_sprite of a draw.
+
+    Attributes
+    ----------
+    min_size, max_size, fade_threshold : float
+    attenuation : (a, b, c)
+        The size is divided by sqrt(a + b d + c d^2), d = |z_eye|.
+    sprite : bool
+        GL_POINT_SPRITE: points are textured squares.
+    lower_left : bool
+        GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT.
+    replace : tuple of int
+        Texture units whose coordinates GL_COORD_REPLACE replaces.
+    """
+
+    min_size: float = 0.0
+    max_size: float = 255.0
+    fade_threshold: float = 1.0
+    attenuation: tuple = (1.0, 0.0, 0.0)
+    sprite: bool = False
+    lower_left: bool = False
+    replace: tuple = ()
+
+    @property
+    def attenuated(self) -> bool:
+        return tuple(self.attenuation) != (1.0, 0.0, 0.0)
+
+
+def point_params(params: DrawParams) -> np.ndarray:
+    """The record kernel's point parameters (kernels/setup.py PP_*), made once per state."""
+    if params._point_params is not None:
+        return params._point_params
+    from .kernels import setup as S
+    pp = np.zeros(S.N_PP, np.float64)
+    p = params.points
+    pp[S.PP_SIZE] = params.point_size
+    pp[S.PP_DIST_COL] = -1
+    if p is not None:
+        if p.attenuated:
+            pp[S.PP_ATTEN:S.PP_ATTEN + 3] = p.attenuation
+            pp[S.PP_DIST_COL] = varying_width(params) - 1
+        else:
+            # Mesa's _mesa_update_point: the size clamped to [min, max].
+            pp[S.PP_SIZE] = min(max(params.point_size, p.min_size), p.max_size)
+        pp[S.PP_MIN], pp[S.PP_MAX], pp[S.PP_FADE] = p.min_size, p.max_size, p.fade_threshold
+        if p.sprite:
+            pp[S.PP_SPRITE] = 1
+            pp[S.PP_LOWER_LEFT] = 1 if p.lower_left else 0
+            cols = [VaryingLayout.texcoord(i).start for i, u in enumerate(params.units)
+                    if u.unit in p.replace]
+            pp[S.PP_NREPLACE] = len(cols)
+            pp[S.PP_COLUMNS:S.PP_COLUMNS + len(cols)] = cols
+    params._point_params = pp
+    return pp
+
+
+def point_distance(params: DrawParams) -> bool:
+    """Whether the varyings end with |z_eye| (attenuated point sizes)."""
+    return params.points is not None and params.points.attenuated
+
+
 def per_fragment_lighting(params: DrawParams) -> bool:
     """Whether the draw lights per fragment (GL_PER_FRAGMENT_LIGHTING_TEXGL with lighting on)."""
     return params.lighting is not None and params.lighting.per_fragment
@@ -139,7 +206,8 @@ def per_fragment_lighting(params: DrawParams) -> bool:
 
 def varying_width(params: DrawParams) -> int:
     """Columns of the draw's varyings (fragments.VaryingLayout)."""
-    return VaryingLayout.width(len(params.units), per_fragment_lighting(params))
+    return (VaryingLayout.width(len(params.units), per_fragment_lighting(params))
+            + (1 if point_distance(params) else 0))
 
 
 def _flat(params: DrawParams, k: int) -> np.ndarray:
@@ -168,6 +236,7 @@ def _static_constants(params: DrawParams) -> tuple:
     lflags[VX.LG_NORMALIZE] = bool(normalize)
     lflags[VX.LG_RESCALE] = bool(rescale_on) and not normalize
     lflags[VX.LG_FOG_COORD] = params.fog is not None and params.fog.use_fog_coord
+    lflags[VX.LG_POINT_DISTANCE] = point_distance(params)
     if params.units:
         nu = len(params.units)
         unit_cols = np.array([VertexRecord.texcoord(u.unit).start for u in params.units], np.int64)

@@ -750,3 +750,83 @@ def feedback_tokens_redrawn(GL, GLU):
             GL.glVertex3f(x, y, 0.0)
         GL.glEnd()
     GL.glPointSize(1.0)
+
+
+def _quadrant_texture(GL, n=8, mipmaps=False):
+    """n x n RGB: red in the top half (high t), green in the right half (high s)."""
+    img = np.zeros((n, n, 3), np.uint8)
+    img[n // 2:, :, 0] = 255
+    img[:, n // 2:, 1] = 255
+    img[..., 2] = np.linspace(0, 255, n, dtype=np.uint8)[None, :]
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, n, n, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    return tex
+
+
+@scene(96, 64, tags=("points", "point_sprite", "texture"))
+def point_sprites(GL, GLU):
+    """ARB_point_sprite: GL_COORD_REPLACE squares of sizes 5..24 (UPPER_LEFT and LOWER_LEFT origins), coloured points without COORD_REPLACE, and the sprite off again."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.1, 0.1, 0.15, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _quadrant_texture(GL)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glEnable(GL.GL_POINT_SPRITE)
+    GL.glTexEnvi(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, GL.GL_TRUE)
+    for i, (size, x) in enumerate(((5.0, 6.3), (8.0, 18.6), (13.0, 36.2), (24.0, 66.5))):
+        GL.glPointSize(size)
+        GL.glColor3f(1.0, 1.0 - 0.15 * i, 1.0)
+        GL.glBegin(GL.GL_POINTS)
+        GL.glVertex2f(x, 46.4)
+        GL.glEnd()
+    GL.glPointParameteri(GL.GL_POINT_SPRITE_COORD_ORIGIN, GL.GL_LOWER_LEFT)
+    GL.glPointSize(16.0)
+    GL.glBegin(GL.GL_POINTS)
+    GL.glVertex2f(14.2, 16.7)
+    GL.glEnd()
+    GL.glPointParameteri(GL.GL_POINT_SPRITE_COORD_ORIGIN, GL.GL_UPPER_LEFT)
+    GL.glTexEnvi(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, GL.GL_FALSE)
+    GL.glPointSize(10.0)
+    GL.glTexCoord2f(0.8, 0.2)               # without COORD_REPLACE: one texel all over
+    GL.glBegin(GL.GL_POINTS)
+    GL.glVertex2f(40.5, 16.5)
+    GL.glEnd()
+    GL.glDisable(GL.GL_POINT_SPRITE)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glColor3f(0.3, 0.9, 1.0)
+    GL.glBegin(GL.GL_POINTS)                # a plain square point again
+    GL.glVertex2f(66.5, 16.5)
+    GL.glEnd()
+    GL.glPointSize(1.0)
+
+
+@scene(96, 64, tags=("points", "point_parameters", "perspective"))
+def point_size_attenuation(GL, GLU):
+    """glPointParameter: GL_POINT_DISTANCE_ATTENUATION (0, 0.3, 0.02) over a receding row of points, clamped by GL_POINT_SIZE_MIN 2 and GL_POINT_SIZE_MAX 14."""
+    GL.glClearColor(0.0, 0.0, 0.05, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 1.5, 0.5, 40.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glPointSize(24.0)
+    GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.3, 0.02))
+    GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, 2.0)
+    GL.glPointParameterf(GL.GL_POINT_SIZE_MAX, 14.0)
+    GL.glBegin(GL.GL_POINTS)
+    for i in range(12):
+        z = -1.5 - 2.2 * i
+        GL.glColor3f(1.0 - 0.07 * i, 0.4 + 0.05 * i, 0.3)
+        # Spread evenly across the window whatever the depth (x_eye scales with -z).
+        GL.glVertex3f((-0.85 + 0.155 * i) * (-z) * 0.62, (0.2 - 0.03 * i) * (-z) * 0.41, z)
+    GL.glEnd()
+    GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, (1.0, 0.0, 0.0))
+    GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, 0.0)
+    GL.glPointParameterf(GL.GL_POINT_SIZE_MAX, 255.0)
+    GL.glPointSize(1.0)

@@ -87,6 +87,7 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         polygon_offset=_polygon_offset(ra, ctx.depth_bits),
         line_stipple=_line_stipple(ra),
         polygon_stipple=ra.polygon_stipple_pattern if ra.poly_stipple else None,
+        points=_point_params(ra, st.texture),
         modelview=tr.modelview.top,
         projection=tr.projection.top,
         viewport=tr.viewport,
@@ -107,6 +108,24 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         lighting=lighting,
         color_sum=color_sum,
     )
+
+
+_DEFAULT_POINTS = pipeline_draw.PointParams()
+
+
+def _point_params(ra, textures):
+    """The draw's PointParams, or None when the points are GL 1.0's."""
+    p = pipeline_draw.PointParams(
+        min_size=ra.point_size_min, max_size=ra.point_size_max,
+        fade_threshold=ra.point_fade_threshold_size,
+        attenuation=tuple(ra.point_distance_attenuation), sprite=bool(ra.point_sprite),
+        lower_left=ra.point_sprite_coord_origin == "lower_left",
+        replace=tuple(i for i, u in enumerate(textures.units) if u.coord_replace)
+        if ra.point_sprite else ())
+    if p == _DEFAULT_POINTS or (not p.sprite and not p.attenuated
+                                and p.min_size <= ra.point_size <= p.max_size):
+        return None
+    return p
 
 
 def _line_stipple(ra):

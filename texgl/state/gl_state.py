@@ -96,6 +96,13 @@ class RasterState(Versioned):
 
     def __init__(self):
         self.point_size = 1.0
+        # GL 1.4 point parameters and ARB_point_sprite (spec 3.3).
+        self.point_size_min = 0.0
+        self.point_size_max = 255.0
+        self.point_fade_threshold_size = 1.0
+        self.point_distance_attenuation = (1.0, 0.0, 0.0)
+        self.point_sprite = False
+        self.point_sprite_coord_origin = "upper_left"
         self.line_width = 1.0
         self.line_stipple = False                # GL_LINE_STIPPLE (spec 3.4.2)
         self.line_stipple_factor = 1

@@ -321,6 +321,7 @@ class TextureUnit(Versioned):
         self.bindings: dict = dict(defaults or {})
         # Texture environment (spec table 6.20 defaults).
         self.env_mode = EnvMode.MODULATE
+        self.coord_replace = False            # GL_POINT_SPRITE / GL_COORD_REPLACE
         self.env_color = (0.0, 0.0, 0.0, 0.0)
         self.combine_rgb = _F.MODULATE
         self.combine_alpha = _F.MODULATE

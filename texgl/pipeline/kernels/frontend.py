@@ -20,7 +20,7 @@ from numba import njit
 from .link import INTERNAL, KernelSignature
 from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
                          clip_triangles, line_stage, point_stage, triangle_stage)
-from .setup import setup_lines, setup_points, setup_triangles
+from .setup import PP_SPRITE, setup_lines, setup_points, setup_sprites, setup_triangles
 from .vertex import LIGHT_PASS, light_pass, vertex_stage
 
 # The stages are called through their addresses (kernels/link.py), so each
@@ -48,7 +48,8 @@ POINTS = KernelSignature.parse("point stage", (
     f"{_C1['float64']}, {_C1['float64']})"))
 RECORD = KernelSignature.parse("primitive set-up", (
     f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
-    f"{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, float64, "
+    f"{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, "
+    f"{_C1['float64']}, "
     f"int64, int64, {_C1['int64']}, int64, int64, int64, {_C1['int8']}, {_C1['int32']}, "
     f"{_C2['float64']}, {_C2['int64']}, {_C2['int32']}, {_C1['float64']})"))
 _vertex = VERTEX.call
@@ -180,7 +181,7 @@ def wide_line_quads(win, lines, width):
 
 
 @njit(cache=True, error_model="numpy")
-def record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
+def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params, hs, width,
            kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes):
     """Set up every run into the frame's arrays from primitive ``start`` and plane
     word ``pstart``; returns (primitives, plane words) written.
@@ -223,9 +224,14 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, 
                 a, b = setup_lines(sel32, win, attrs, flat, hs, width, kinds_code[1], state,
                                    start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                    planes)
+        elif point_params[PP_SPRITE] != 0:
+            sel = points[s0:s0 + cnt].astype(np.int32)
+            a, b = setup_sprites(sel, win, attrs, flat, point_params, hs, width, kinds_code[0],
+                                 state, start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                                 planes)
         else:
             sel = points[s0:s0 + cnt].astype(np.int32)
-            a, b = setup_points(sel, win, attrs, point_size, hs, width, kinds_code[2], state,
+            a, b = setup_points(sel, win, attrs, point_params, hs, width, kinds_code[2], state,
                                 start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                 planes)
         n += a
@@ -234,18 +240,20 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_size, 
 
 
 @njit(cache=True, error_model="numpy")
-def _needs(runs, wide):
+def _needs(runs, wide, sprites):
     prims = 0
     for r in range(runs.shape[0]):
         c = runs[r, 2]
-        prims += 2 * c if (wide and runs[r, 0] == RUN_LINES) else c
+        two = (wide and runs[r, 0] == RUN_LINES) or (sprites and runs[r, 0] != RUN_FILL
+                                                     and runs[r, 0] != RUN_LINES)
+        prims += 2 * c if two else c
     return prims
 
 
 @njit(cache=True, error_model="numpy")
 def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
          lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
-         tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_size, hs, width,
+         tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_params, hs, width,
          kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links):
     """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`link`).
 
@@ -256,12 +264,12 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
         kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
         tex_mats, rflags, planes, vp, depth_range, links)
-    prims = _needs(runs, line_width > 1.0)
+    prims = _needs(runs, line_width > 1.0, point_params[PP_SPRITE] != 0)
     words = prims * 3 * (attrs.shape[1] + 2)
     if prims == 0:
         return 0, 0
     if start + prims > kinds.shape[0] or pstart + words > plane_words.shape[0]:
         return -prims, words
     return _record(links[LINK_RECORD])(
-        win, attrs, flat, tris, lines, points, runs, line_width, point_size, hs, width,
+        win, attrs, flat, tris, lines, points, runs, line_width, point_params, hs, width,
         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words)

@@ -43,7 +43,7 @@ from .link import KernelSignature
 from .vertex import LFLAGS, LG_TWO_SIDE, LIGHT_F, LIGHT_I, MAT_F, light_point
 
 # The state row reserves these sizes (kernels/layout.py).
-assert LIGHT_F == 30 and LIGHT_I == 3 and MAT_F == 17 and LFLAGS == 17
+assert LIGHT_F == 30 and LIGHT_I == 3 and MAT_F == 17 and LFLAGS == 18
 
 _F0 = np.float32(0.0)
 _F1 = np.float32(1.0)

@@ -177,11 +177,111 @@ def setup_lines(lines, win, attrs, flat, hs, width, kind_code, state, start, pst
     return n - start, o - pstart
 
 
+# Point parameters (float64 array, pipeline/draw.py point_params): the size, then
+# GL 1.4's attenuation, clamp and fade, then the sprite (ARB_point_sprite).
+PP_SIZE = 0
+PP_ATTEN = 1          # a, b, c: size / sqrt(a + b d + c d^2), d = |z_eye|
+PP_MIN = 4
+PP_MAX = 5
+PP_FADE = 6           # GL_POINT_FADE_THRESHOLD_SIZE
+PP_DIST_COL = 7       # varying column of d, or -1 (no attenuation)
+PP_SPRITE = 8         # 1: points are GL_POINT_SPRITE quads
+PP_LOWER_LEFT = 9     # 1: GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT
+PP_NREPLACE = 10      # how many texture units have COORD_REPLACE, then their columns
+PP_COLUMNS = 11
+N_PP = PP_COLUMNS + 8
+
+
+@njit(cache=True, inline="always")
+def point_size(pp, attrs, v):
+    """The point's size (spec 3.3, GL 1.4): attenuated by the eye distance and
+    clamped as Mesa's fixed-function vertex program does (float32: a + d (b + d c),
+    its reciprocal square root times the size, then max(min), min(max))."""
+    size = np.float32(pp[PP_SIZE])
+    col = np.int64(pp[PP_DIST_COL])
+    if col < 0:
+        return size
+    d = attrs[v, col]
+    f = np.float32(pp[PP_ATTEN]) + d * (np.float32(pp[PP_ATTEN + 1]) + d * np.float32(pp[PP_ATTEN + 2]))
+    s = size * (np.float32(1.0) / np.sqrt(f))
+    s = max(s, np.float32(pp[PP_MIN]))
+    return min(s, np.float32(pp[PP_MAX]))
+
+
 @njit(cache=True, error_model="numpy")
-def setup_points(points, win, attrs, size, hs, width, kind_code, state, start, pstart,
+def setup_sprites(points, win, attrs, flat, pp, hs, width, kind_code, state, start, pstart,
+                  kinds, states, geoms, infos, boxes, planes):
+    """Append GL_POINT_SPRITE points as softpipe draws them: draw's wide-point stage
+    makes each a square of the point's size about (x + 1/8, y + 1/8) (its
+    half-pixel-centre bias, in texgl's y-up frame) as two triangles, and gives
+    the COORD_REPLACE units (s, t, 0, 1) running 0 to 1 across it, t from the
+    top (GL_UPPER_LEFT) or the bottom (GL_LOWER_LEFT).  Returns (primitives,
+    plane words) written."""
+    n = 0
+    w = 0
+    P = np.empty((2, 3, 2), np.float64)
+    pv = np.empty((2, 3), np.int32)
+    nrep = np.int64(pp[PP_NREPLACE])
+    lower = pp[PP_LOWER_LEFT] != 0
+    for i in range(points.shape[0]):
+        v = points[i]
+        size = np.float64(point_size(pp, attrs, v))
+        h = 0.5 * size
+        x0 = win[v, 0] - h + 0.125
+        x1 = win[v, 0] + h + 0.125
+        y0 = win[v, 1] - h + 0.125
+        y1 = win[v, 1] + h + 0.125
+        # v0 top-left, v2 top-right, v3 bottom-right; then v0, v3, v1 bottom-left.
+        P[0, 0, 0], P[0, 0, 1] = x0, y1
+        P[0, 1, 0], P[0, 1, 1] = x1, y1
+        P[0, 2, 0], P[0, 2, 1] = x1, y0
+        P[1, 0, 0], P[1, 0, 1] = x0, y1
+        P[1, 1, 0], P[1, 1, 1] = x1, y0
+        P[1, 2, 0], P[1, 2, 1] = x0, y0
+        for t in range(2):
+            for j in range(3):
+                pv[t, j] = v
+        a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state,
+                               start + n, pstart + w, kinds, states, geoms, infos, boxes, planes)
+        iw = win[v, 3]
+        inv = iw / size
+        for t in range(a):
+            o = infos[start + n + t, 0]
+            for r in range(nrep):
+                c0 = np.int64(pp[PP_COLUMNS + r])
+                # s = (x - x0) / size; t = (y1 - y) / size, or (y - y0) / size.
+                _sprite_plane(planes, o, flat, c0, -x0 * inv, inv, 0.0, iw)
+                if lower:
+                    _sprite_plane(planes, o, flat, c0 + 1, -y0 * inv, 0.0, inv, iw)
+                else:
+                    _sprite_plane(planes, o, flat, c0 + 1, y1 * inv, 0.0, -inv, iw)
+                _sprite_plane(planes, o, flat, c0 + 2, 0.0, 0.0, 0.0, iw)
+                _sprite_plane(planes, o, flat, c0 + 3, iw, 0.0, 0.0, iw)
+        n += a
+        w += b
+    return n, w
+
+
+@njit(cache=True, inline="always")
+def _sprite_plane(planes, o, flat, c, c0, c1, c2, iw):
+    """Column c's plane value x 1/w = c0 + c1 x + c2 y (a flat column keeps its value)."""
+    j = o + 3 * (2 + c)
+    if flat[c]:
+        planes[j] = c0 / iw
+        planes[j + 1] = 0.0
+        planes[j + 2] = 0.0
+    else:
+        planes[j] = c0
+        planes[j + 1] = c1
+        planes[j + 2] = c2
+
+
+@njit(cache=True, error_model="numpy")
+def setup_points(points, win, attrs, pp, hs, width, kind_code, state, start, pstart,
                  kinds, states, geoms, infos, boxes, planes):
-    """Append points (vertex numbers ``points`` (m,)) of ``size`` pixels; their
-    planes are constant (c1 = c2 = 0).  Returns (primitives, plane words) written."""
+    """Append points (vertex numbers ``points`` (m,)) with the point parameters
+    ``pp`` (PP_*); their planes are constant (c1 = c2 = 0).  Returns
+    (primitives, plane words) written."""
     k = attrs.shape[1]
     stride = 3 * (k + 2)
     noflat = np.zeros(k, np.bool_)
@@ -189,6 +289,7 @@ def setup_points(points, win, attrs, size, hs, width, kind_code, state, start, p
     o = pstart
     for i in range(points.shape[0]):
         v = points[i]
+        size = point_size(pp, attrs, v)
         if not point_setup(win[v, 0], win[v, 1], win[v, 2], win[v, 3], size, hs, geoms[n]):
             continue
         g = geoms[n]

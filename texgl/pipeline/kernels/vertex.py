@@ -72,7 +72,8 @@ LG_NLIGHTS = 6
 LG_TRACK = 7          # 8 entries: colour material of (front, back) x (emission, ambient, diffuse, specular)
 LG_FOG_COORD = 15     # the fog coordinate comes from the vertex (FOG_COORDINATE source)
 LG_PER_FRAGMENT = 16  # light per fragment too: write the lighting varyings (kernels/perpixel.py)
-LFLAGS = 17
+LG_POINT_DISTANCE = 17  # write |z_eye| as the last varying (point size attenuation, spec 3.3)
+LFLAGS = 18
 LIGHTING_WIDTH = 11   # lighting varyings (fragments.VaryingLayout.LIGHTING_WIDTH)
 
 # Texgen modes (texgl.pipeline.modes.TexGenMode); -1 = not generated
@@ -455,7 +456,14 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
     transform(pos, mv, proj, eye, clip)
     nu = unit_cols.shape[0]
     per_fragment = flags[LG_ON] != 0 and flags[LG_PER_FRAGMENT] != 0
-    attrs = np.empty((n, V_TEX0 + 4 * nu + (LIGHTING_WIDTH if per_fragment else 0)), np.float32)
+    k = V_TEX0 + 4 * nu + (LIGHTING_WIDTH if per_fragment else 0)
+    distance = flags[LG_POINT_DISTANCE] != 0
+    attrs = np.empty((n, k + (1 if distance else 0)), np.float32)
+    if distance:
+        # The eye distance point parameters attenuate by: |z_eye|, as Mesa's
+        # fixed-function vertex program takes it (ffvertex_prog build_atten_pointsize).
+        for i in range(n):
+            attrs[i, k] = np.float32(abs(eye[i, 2]))
     two = flags[LG_ON] != 0 and flags[LG_TWO_SIDE] != 0
     back = np.empty((n if two else 0, 8), np.float32)
     if flags[LG_ON]:
