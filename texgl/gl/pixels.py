@@ -292,14 +292,24 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     if not V.fits(op, args, nbytes, f"reading {width}x{height} pixels"):
         return None
     fb = ctx.framebuffer
+    pt = C.current().state.pixel_transfer
+    clamp = ptype not in (PixelType.FLOAT, PixelType.DOUBLE)
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = read_region(fb, x, y, width, height, "depth")
+        if not pt.identity_depth:
+            comps = np.clip(PT.transfer_depth(comps, pt), 0.0, 1.0).astype(np.float32)
         normalized = True
     elif fmt == PixelFormat.STENCIL_INDEX:
         comps = read_region(fb, x, y, width, height, "stencil")
+        if not pt.identity_stencil:
+            comps = PT.transfer_stencil(comps.astype(np.int64), pt).astype(comps.dtype)
         normalized = False
     else:
         rgba = read_region(fb, x, y, width, height, "color")
+        if not pt.identity_color:
+            rgba = PT.transfer_rgba(rgba, pt)
+            if clamp:
+                rgba = np.clip(rgba, 0.0, 1.0)
         if int(format) == ABGR:
             rgba = rgba[..., ::-1]
         comps = PT.from_rgba(rgba, fmt, luminance="sum")

@@ -209,12 +209,14 @@ def glDrawPixels(width, height, format, type, pixels):
         return                                   # an image at infinity covers no pixel
     if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
         return
+    pt = st.pixel_transfer
     if fmt == PixelFormat.DEPTH_COMPONENT:
-        image = PT.unpack_pixels(buf, fmt, ptype, w, h, 1, store)[0][..., 0]
+        image = PT.transfer_depth(PT.unpack_pixels(buf, fmt, ptype, w, h, 1, store)[0][..., 0], pt)
     elif int(format) == ABGR:
         image = PT.unpack_pixels(buf, PixelFormat.RGBA, ptype, w, h, 1, store)[0][..., ::-1]
+        image = PT.transfer_rgba(image, pt)
     else:
-        image = PT.unpack_rgba(buf, fmt, ptype, w, h, 1, store)[0]
+        image = PT.transfer_rgba(PT.unpack_rgba(buf, fmt, ptype, w, h, 1, store)[0], pt)
     _draw_image(ctx, image, depth=fmt == PixelFormat.DEPTH_COMPONENT)
 
 
@@ -285,14 +287,16 @@ def glCopyPixels(x, y, width, height, type):
         return
     fb.flush()                                   # a read-back: the pending draws first
     origin = (cx0 - x0, cy0 - y0)
+    pt = ctx.state.pixel_transfer
     if kind == "color":
         src = fb.color[cy0:cy1, cx0:cx1].astype(np.float32) * np.float32(1.0 / 255.0)
-        _draw_image(ctx, src, depth=False, origin=origin)
+        _draw_image(ctx, PT.transfer_rgba(src, pt), depth=False, origin=origin)
     elif kind == "depth":
         src = fb.depth[cy0:cy1, cx0:cx1].astype(np.float64) / fb.depth_max
-        _draw_image(ctx, src, depth=True, origin=origin)
+        _draw_image(ctx, PT.transfer_depth(src, pt), depth=True, origin=origin)
     else:
-        _copy_stencil(ctx, fb.stencil[cy0:cy1, cx0:cx1].copy(), origin)
+        _copy_stencil(ctx, PT.transfer_stencil(fb.stencil[cy0:cy1, cx0:cx1].copy(), pt),
+                      origin)
 
 
 def _not_rendering(ctx, token: str) -> bool:
@@ -331,6 +335,7 @@ def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
         vals = PT.unpack_pixels(data, PixelFormat.STENCIL_INDEX, ptype, w, h, 1, store,
                                 normalized=False)[0][..., 0]
         idx = (np.nan_to_num(vals).astype(np.int64) & 0xFF).astype(np.uint8)
+    idx = PT.transfer_stencil(idx, ctx.state.pixel_transfer)
     fb.flush()                  # earlier draws' stencil results come first
     _copy_stencil(ctx, idx, (0, 0))
 

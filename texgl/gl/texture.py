@@ -32,7 +32,8 @@ import numpy as np
 from ..errors import ArgumentTypeError, ArgumentValueError
 from ..pipeline import pixel_transfer as PT
 from ..pipeline.mipmap_generate import downsample
-from ..pipeline.modes import BaseFormat, CompareFunc, Filter, PixelFormat, TextureTarget, Wrap
+from ..pipeline.modes import (BaseFormat, CompareFunc, Filter, PixelFormat, PixelType,
+                             TextureTarget, Wrap)
 from ..pipeline.texture_format import (
     FORMATS, TexFormat, choose_matching, store_texels, texels_for_readback,
 )
@@ -300,13 +301,16 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     elif fmt == PixelFormat.DEPTH_COMPONENT:
         comps = PT.unpack_pixels(data, fmt, ptype, w, h, d, store)
         rgba = np.zeros((d, h, w, 4), np.float32)
-        rgba[..., 0] = np.clip(comps[..., 0], 0.0, 1.0)
+        z = PT.transfer_depth(comps[..., 0], C.current().state.pixel_transfer)
+        rgba[..., 0] = np.clip(z, 0.0, 1.0)
     else:
         if int(fmt_enum) == ABGR:
             comps = PT.unpack_pixels(data, PixelFormat.RGBA, ptype, w, h, d, store)
             rgba = np.ascontiguousarray(comps[..., ::-1])
         else:
             rgba = PT.unpack_rgba(data, fmt, ptype, w, h, d, store)
+        # Pixel transfer (spec 3.6.5, 3.8.1: texture images go through it too).
+        rgba = PT.transfer_rgba(rgba, C.current().state.pixel_transfer)
     return store_texels(rgba, texfmt)
 
 
@@ -538,12 +542,13 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
 
 def _framebuffer_texels(ctx, x, y, w, h, texfmt: TexFormat) -> np.ndarray:
     """A framebuffer rectangle as stored texels (1, h, w, 4); zeros outside the window."""
+    pt = ctx.state.pixel_transfer
     if texfmt.base == BaseFormat.DEPTH_COMPONENT:
         dep = read_region(ctx.framebuffer, x, y, w, h, "depth")
         rgba = np.zeros((h, w, 4), np.float32)
-        rgba[..., 0] = dep[..., 0]
+        rgba[..., 0] = np.clip(PT.transfer_depth(dep[..., 0], pt), 0.0, 1.0)
     else:
-        rgba = read_region(ctx.framebuffer, x, y, w, h, "color")
+        rgba = PT.transfer_rgba(read_region(ctx.framebuffer, x, y, w, h, "color"), pt)
     return store_texels(rgba[None], texfmt)
 
 
@@ -760,6 +765,11 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         comps = np.ascontiguousarray(img.texels[..., 0:1])
     else:
         rgba = texels_for_readback(img.texels, img.base)
+        pt = C.current().state.pixel_transfer
+        if not pt.identity_color:
+            rgba = PT.transfer_rgba(rgba, pt)
+            if ptype not in (PixelType.FLOAT, PixelType.DOUBLE):
+                rgba = np.clip(rgba, 0.0, 1.0)
         if int(format) == ABGR:
             rgba = rgba[..., ::-1]
         comps = PT.from_rgba(rgba, fmt, luminance="red")

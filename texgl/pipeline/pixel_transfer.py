@@ -28,10 +28,12 @@ Conversion to RGBA (spec 3.6.4, "Conversion to RGB" and "Final Expansion to
 RGBA"): LUMINANCE is copied into R, G and B; missing colour components
 become 0 and a missing alpha 1.
 
-Deliberate deviations: the pixel transfer operations of spec 3.6.5 (scale,
-bias, pixel maps, colour table, convolution, colour matrix) are the
-identity here, as they are with GL's default state; ``COLOR_INDEX`` and
-``BITMAP`` data are not unpacked.
+The pixel transfer operations of spec 3.6.5 are at the end: scale and bias,
+the RGBA maps under MAP_COLOR, depth scale and bias, index shift and offset
+and S_TO_S under MAP_STENCIL (:class:`PixelTransfer`).  Not provided: colour
+index images (the I_TO_* maps), the imaging subset (colour table,
+convolution, colour matrix); ``COLOR_INDEX`` and ``BITMAP`` data are not
+unpacked here.
 """
 
 from __future__ import annotations
@@ -441,3 +443,97 @@ def pack_pixels(comps: np.ndarray, fmt: PixelFormat, ptype: PixelType,
     view = _view(out, fmt, ptype, w, h, d, store, writeable=True)
     view[...] = raw
     return out
+
+
+# --- pixel transfer operations (spec 3.6.5, 4.3.2) ----------------------------------
+
+@dataclass
+class PixelTransfer:
+    """glPixelTransfer state and the pixel maps it uses (spec 3.6.5, tables 3.2-3.3).
+
+    Attributes
+    ----------
+    scale, bias : 4 floats
+        GL_RED/GREEN/BLUE/ALPHA_SCALE and _BIAS.
+    depth_scale, depth_bias : float
+    map_color, map_stencil : bool
+    index_shift, index_offset : int
+    maps : dict str -> tuple of float
+        ``"r_to_r"``, ``"g_to_g"``, ``"b_to_b"``, ``"a_to_a"`` (colour, 0..1) and
+        ``"s_to_s"`` (stencil indices), as glPixelMap set them (default: one 0).
+    """
+
+    scale: tuple = (1.0, 1.0, 1.0, 1.0)
+    bias: tuple = (0.0, 0.0, 0.0, 0.0)
+    depth_scale: float = 1.0
+    depth_bias: float = 0.0
+    map_color: bool = False
+    map_stencil: bool = False
+    index_shift: int = 0
+    index_offset: int = 0
+    maps: tuple = ()              # ((name, values), ...) for hashing; see :meth:`map`
+
+    def map(self, name: str) -> np.ndarray:
+        for n, values in self.maps:
+            if n == name:
+                return np.asarray(values, np.float32)
+        return np.zeros(1, np.float32)
+
+    @property
+    def identity_color(self) -> bool:
+        return (self.scale == (1.0, 1.0, 1.0, 1.0) and self.bias == (0.0, 0.0, 0.0, 0.0)
+                and not self.map_color)
+
+    @property
+    def identity_depth(self) -> bool:
+        return self.depth_scale == 1.0 and self.depth_bias == 0.0
+
+    @property
+    def identity_stencil(self) -> bool:
+        return self.index_shift == 0 and self.index_offset == 0 and not self.map_stencil
+
+
+_COLOR_MAPS = ("r_to_r", "g_to_g", "b_to_b", "a_to_a")
+
+
+def transfer_rgba(rgba: np.ndarray, pt: PixelTransfer | None) -> np.ndarray:
+    """Scale and bias, then the colour maps under MAP_COLOR, of float RGBA
+    (c * scale + bias; with MAP_COLOR each component clamped and looked up as
+    Mesa's state tracker does, below).  Returns a new array (the same one when
+    ``pt`` is the identity)."""
+    if pt is None or pt.identity_color:
+        return rgba
+    out = np.asarray(rgba, np.float32) * np.asarray(pt.scale, np.float32) \
+        + np.asarray(pt.bias, np.float32)
+    if pt.map_color:
+        # Mesa's state tracker resamples each map to 256 entries (entry i is
+        # map[i * size / 256]) and looks a component up with NEAREST at c, i.e.
+        # entry min(floor(256 c), 255) (st_atom_pixeltransfer.c); the spec's
+        # round(c (size - 1)) differs from it near steps.
+        for c, name in enumerate(_COLOR_MAPS):
+            table = pt.map(name)
+            i256 = np.minimum(np.floor(np.clip(out[..., c], 0.0, 1.0) * 256.0), 255.0)
+            idx = (i256.astype(np.int64) * table.size) // 256
+            out[..., c] = table[idx]
+    return out.astype(np.float32)
+
+
+def transfer_depth(z: np.ndarray, pt: PixelTransfer | None) -> np.ndarray:
+    """DEPTH_SCALE and DEPTH_BIAS (spec 3.6.5), before the depth's clamp to [0, 1]."""
+    if pt is None or pt.identity_depth:
+        return z
+    return np.asarray(z, np.float64) * pt.depth_scale + pt.depth_bias
+
+
+def transfer_stencil(idx: np.ndarray, pt: PixelTransfer | None) -> np.ndarray:
+    """INDEX_SHIFT / INDEX_OFFSET, then S_TO_S under MAP_STENCIL, of stencil indices."""
+    if pt is None or pt.identity_stencil:
+        return idx
+    v = np.asarray(idx, np.int64)
+    s = pt.index_shift
+    v = (v << s) if s >= 0 else (v >> -s)
+    v = v + pt.index_offset
+    if pt.map_stencil:
+        table = pt.map("s_to_s")
+        v = table[v & (table.size - 1)].astype(np.int64)
+    return (v & 0xFF).astype(np.uint8)

@@ -238,5 +238,8 @@ def rasterize_points(win, attrs, points, deriv_groups, size, bounds,
     win, attrs, flat, groups, b, hs = _prep(win, attrs, np.zeros(k, np.bool_),
                                             deriv_groups, bounds, fb_height)
     points = np.ascontiguousarray(np.asarray(points, dtype=np.int32).reshape(-1))
+    pp = np.zeros(S.N_PP, np.float64)           # plain points of ``size`` (kernels/setup.py)
+    pp[S.PP_SIZE] = float(size)
+    pp[S.PP_DIST_COL] = -1
     return _run(S.setup_points, points.shape[0], win, attrs, flat, groups, b, hs,
-                points, win, attrs, float(size), L.POINT)
+                points, win, attrs, pp, L.POINT)

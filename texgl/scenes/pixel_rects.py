@@ -182,3 +182,59 @@ def draw_pixels_stencil_index(GL, GLU):
         GL.glColor3f(*color)
         GL.glRectf(0, 0, 64, 64)
     GL.glDisable(GL.GL_STENCIL_TEST)
+
+
+@scene(96, 48, tags=("pixels", "pixel_transfer", "drawpixels", "texture"))
+def pixel_transfer_scale_bias_maps(GL, GLU):
+    """glPixelTransfer scale and bias and GL_MAP_COLOR's R_TO_R .. A_TO_A maps on glDrawPixels, glTexImage2D and glCopyPixels."""
+    ortho(GL, 96, 48)
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    y, x = np.mgrid[0:16, 0:16]
+    img = np.stack([x * 16, y * 16, (x + y) * 8, np.full_like(x, 200)], -1).astype(np.uint8)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glRasterPos2i(2, 2)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glPixelTransferf(GL.GL_RED_SCALE, 0.5)
+    GL.glPixelTransferf(GL.GL_GREEN_BIAS, 0.3)
+    GL.glPixelTransferf(GL.GL_BLUE_SCALE, -1.0)
+    GL.glPixelTransferf(GL.GL_BLUE_BIAS, 1.0)
+    GL.glRasterPos2i(20, 2)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    # A texture specified under the same transfer.
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 16, 16, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    for pname, v in ((GL.GL_RED_SCALE, 1.0), (GL.GL_GREEN_BIAS, 0.0), (GL.GL_BLUE_SCALE, 1.0),
+                     (GL.GL_BLUE_BIAS, 0.0)):
+        GL.glPixelTransferf(pname, v)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glBegin(GL.GL_QUADS)
+    for s, t, px, py in ((0, 0, 38, 2), (1, 0, 54, 2), (1, 1, 54, 18), (0, 1, 38, 18)):
+        GL.glTexCoord2f(s, t)
+        GL.glVertex2f(px, py)
+    GL.glEnd()
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    # Colour maps: a 4-entry posterising map for red and blue, an inverting one for
+    # green and alpha.  (Mesa's state tracker packs the maps into one texture and
+    # softpipe looks blue and alpha up in the red and green maps; the same maps
+    # for both keep the scene to what the spec and softpipe agree on.)
+    for m in (GL.GL_PIXEL_MAP_R_TO_R, GL.GL_PIXEL_MAP_B_TO_B):
+        GL.glPixelMapfv(m, 4, (0.0, 0.3, 0.7, 1.0))
+    for m in (GL.GL_PIXEL_MAP_G_TO_G, GL.GL_PIXEL_MAP_A_TO_A):
+        GL.glPixelMapfv(m, 2, (1.0, 0.0))
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_TRUE)
+    GL.glRasterPos2i(58, 2)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glRasterPos2i(76, 2)
+    GL.glCopyPixels(2, 2, 16, 16, GL.GL_COLOR)       # the maps apply to copies too
+    GL.glPixelTransferi(GL.GL_MAP_COLOR, GL.GL_FALSE)
+    GL.glPixelTransferf(GL.GL_ALPHA_SCALE, 0.25)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glRasterPos2i(20, 24)
+    GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glPixelTransferf(GL.GL_ALPHA_SCALE, 1.0)

@@ -15,7 +15,7 @@ from ..pipeline.modes import (
     BlendEquation, BlendFactor, CompareFunc, Face, FogMode, LogicOp, PolygonMode, Primitive,
     ShadeModel, TextureTarget, Winding,
 )
-from ..pipeline.pixel_transfer import PixelStore
+from ..pipeline.pixel_transfer import PixelStore, PixelTransfer
 from ..pipeline.vertex import VertexRecord
 from . import limits
 from .matrix_stack import MatrixStack
@@ -372,6 +372,7 @@ class GLState:
         self.buffers = BufferState()
         self.raster_pos = RasterPosState()
         self.selection = SelectionState()     # glRenderMode (spec 5.2, 5.3)
+        self.pixel_transfer = PixelTransfer()  # glPixelTransfer, glPixelMap (spec 3.6.5)
         self.error = 0                    # first unreported GL error (spec 2.5)
         self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd
         self.batch: ImmediateBatch | None = None   # not None between glBegin/glEnd
