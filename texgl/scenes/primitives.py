@@ -830,3 +830,28 @@ def point_size_attenuation(GL, GLU):
     GL.glPointParameterf(GL.GL_POINT_SIZE_MIN, 0.0)
     GL.glPointParameterf(GL.GL_POINT_SIZE_MAX, 255.0)
     GL.glPointSize(1.0)
+
+
+@scene(64, 64, tags=("fog", "perspective"))
+def fog_homogeneous_w(GL, GLU):
+    """Linear fog on quads given with w = 2 and w = 0.5 (glVertex4f): Mesa fogs by |z_eye| undivided by w, as planar shadows show."""
+    GL.glClearColor(0.0, 0.0, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(50.0, 1.0, 0.5, 20.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glEnable(GL.GL_FOG)
+    GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+    GL.glFogf(GL.GL_FOG_START, 1.0)
+    GL.glFogf(GL.GL_FOG_END, 8.0)
+    GL.glFogfv(GL.GL_FOG_COLOR, (0.3, 0.4, 0.8, 1.0))
+    for w, x0, color in ((2.0, -1.6, (1.0, 0.6, 0.2)), (0.5, 0.1, (0.3, 1.0, 0.4))):
+        GL.glColor3f(*color)
+        GL.glBegin(GL.GL_QUADS)
+        for x, y, z in ((x0, -1.0, -2.0), (x0 + 1.5, -1.0, -2.0), (x0 + 1.5, 1.0, -7.0),
+                        (x0, 1.0, -7.0)):
+            GL.glVertex4f(x * w, y * w, z * w, w)
+        GL.glEnd()
+    GL.glDisable(GL.GL_FOG)

@@ -478,12 +478,12 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
             # Lighting off: the current colours, clamped (spec 2.14.6).
             for c in range(8):
                 attrs[i, c] = _clamp01_np(rec[i, c])
-        # Fog coordinate (spec 3.10): Mesa uses the eye-space |z| per vertex.
+        # Fog coordinate (spec 3.10): Mesa uses the eye-space |z| per vertex, not
+        # divided by w (ffvertex_prog's FDM_EYE_PLANE_ABS: |z_eye| of the DP4).
         if flags[LG_FOG_COORD]:
             attrs[i, V_FOG] = rec[i, R_FOG]
         else:
-            w = eye[i, 3]
-            attrs[i, V_FOG] = np.float32(abs(eye[i, 2] / (1.0 if w == 0.0 else w)))
+            attrs[i, V_FOG] = np.float32(abs(eye[i, 2]))
         if nu:
             texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats,
                       nm3, flags, rescale64, attrs)
