@@ -102,9 +102,9 @@ def _point_parameter(op, pname, values) -> None:
             return C.invalid_value(op, *args, hint="point sizes and the fade threshold are >= 0")
         if p == int(K.GL_POINT_FADE_THRESHOLD_SIZE) and v != 1.0:
             import warnings
-            warnings.warn("texgl does not fade points below GL_POINT_FADE_THRESHOLD_SIZE; "
-                          "smaller attenuated points keep their size and alpha",
-                          RuntimeWarning, stacklevel=4)
+            warnings.warn("texgl does not fade points below GL_POINT_FADE_THRESHOLD_SIZE "
+                          "(nor does Mesa softpipe): smaller attenuated points keep their "
+                          "size and alpha", RuntimeWarning, stacklevel=4)
         setattr(r, _POINT_SCALARS[p], v)
     elif p == int(K.GL_POINT_DISTANCE_ATTENUATION):
         if len(values) < 3:

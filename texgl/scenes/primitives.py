@@ -855,3 +855,30 @@ def fog_homogeneous_w(GL, GLU):
             GL.glVertex4f(x * w, y * w, z * w, w)
         GL.glEnd()
     GL.glDisable(GL.GL_FOG)
+
+
+@scene(96, 48, tags=("points", "point_parameters", "perspective", "blend"))
+def point_fade_threshold(GL, GLU):
+    """GL_POINT_FADE_THRESHOLD_SIZE 8 on attenuated points shrinking below it, blended: softpipe neither holds the size nor fades the alpha, nor does texgl."""
+    GL.glClearColor(0.0, 0.0, 0.05, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, 2.0, 0.5, 40.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glPointSize(30.0)
+    GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.5, 0.05))
+    GL.glPointParameterf(GL.GL_POINT_FADE_THRESHOLD_SIZE, 8.0)
+    GL.glBegin(GL.GL_POINTS)
+    for i in range(8):
+        GL.glColor4f(1.0, 0.8 - 0.08 * i, 0.3 + 0.08 * i, 1.0)
+        z = -2.0 - 3.0 * i
+        GL.glVertex3f((-0.85 + 0.24 * i) * (-z) * 0.8, 0.0, z)
+    GL.glEnd()
+    GL.glPointParameterfv(GL.GL_POINT_DISTANCE_ATTENUATION, (1.0, 0.0, 0.0))
+    GL.glPointParameterf(GL.GL_POINT_FADE_THRESHOLD_SIZE, 1.0)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glPointSize(1.0)
