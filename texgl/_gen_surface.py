@@ -220,7 +220,10 @@ def render_report(data: dict) -> str:
                 groups.setdefault(origin.get(n, "?"), []).append(n)
             order = list(VERSIONS) + list(EXTENSIONS)
             for grp in sorted(groups, key=lambda g: order.index(g) if g in order else 999):
-                lines.append(f"- **{grp}**: " + ", ".join(f"`{n}`" for n in groups[grp]))
+                note = (" (Mesa lacks these too: null functions, false in a boolean test, "
+                        "raising NullFunctionError as PyOpenGL on Mesa does)"
+                        if "GL_" + grp.replace(".", "_") in _surface.ABSENT_IN_MESA else "")
+                lines.append(f"- **{grp}**{note}: " + ", ".join(f"`{n}`" for n in groups[grp]))
         else:
             lines.append(", ".join(f"`{n}`" for n in missing) or "(none)")
         lines.append("")

@@ -33,7 +33,7 @@ import numpy as np
 
 from . import _surface_data as D
 
-__all__ = ["as_8_bit", "build", "status", "missing", "accepts_ctypes", "output_form", "write_output",
+__all__ = ["as_8_bit", "build", "status", "missing", "NullFunction", "ABSENT_IN_MESA", "accepts_ctypes", "output_form", "write_output",
            "ctypes_types", "extension_names"]
 
 _VENDOR = re.compile(r"(ARB|EXT|SGIS|SGIX|SGI|NV|ATI|IBM|MESA|APPLE|HP|INGR|SUN|KHR|OES)$")
@@ -60,8 +60,46 @@ def as_8_bit(x, encoding: str = "utf-8") -> bytes:
     return (x if isinstance(x, str) else str(x)).encode(encoding)
 
 
+#: Extensions Mesa does not have either (it dropped the imaging subset): under
+#: PyOpenGL on Mesa their entry points are null functions, so texgl makes them
+#: the same -- false in a boolean test, NullFunctionError when called.
+ABSENT_IN_MESA = ("GL_ARB_imaging", "GL_EXT_convolution", "GL_EXT_histogram",
+                  "GL_SGI_color_table", "GL_EXT_color_subtable")
+
+
+class NullFunction:
+    """An entry point that neither texgl nor Mesa provides (PyOpenGL's null function).
+
+    ``bool(f)`` is False, as PyOpenGL's own check ``if glHistogram:`` expects,
+    and calling it raises :class:`texgl.errors.NullFunctionError`.
+    """
+
+    texgl_missing = True
+
+    def __init__(self, name: str, where: str):
+        self.__name__ = self.__qualname__ = name
+        self.where = where
+        self.__doc__ = (f"{name} ({where}) is not available: Mesa has no {where} either. "
+                        "Calling it raises NullFunctionError.")
+
+    def __bool__(self):
+        return False
+
+    def __call__(self, *args, **kwargs):
+        from .errors import NullFunctionError
+        raise NullFunctionError(
+            f"Attempt to call an undefined function {self.__name__}: {self.where} is not "
+            "available in texgl, as it is not in Mesa (check bool("
+            f"{self.__name__}) before calling)")
+
+    def __repr__(self):
+        return f"<NullFunction {self.__name__}>"
+
+
 def missing(name: str, where: str):
     """A stand-in for an entry point texgl does not implement: raises NotImplementedError."""
+    if where in ABSENT_IN_MESA:
+        return NullFunction(name, where)
     def not_implemented(*args, **kwargs):
         raise NotImplementedError(
             f"texgl does not implement {name} ({where}); the names texgl lacks are "
@@ -312,6 +350,9 @@ def build(module: str, implemented: dict, constants: dict) -> dict:
             funcs[name] = missing(name, _origin(module, name))
             st[name] = "missing"
     for name, fn in funcs.items():
+        if isinstance(fn, NullFunction):
+            ns[name] = fn
+            continue
         wrapped = accepts_ctypes(output_form(fn, name, functions.get(name)))
         ns[name] = wrapped
     _STATUS[module] = st

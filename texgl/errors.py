@@ -91,8 +91,11 @@ class GLUTError(Error):
     """A GLUT error (``OpenGL.error.GLUTError``)."""
 
 
-class NullFunctionError(Error):
-    """A GL entry point that is not available (``OpenGL.error.NullFunctionError``)."""
+class NullFunctionError(Error, NotImplementedError):
+    """A GL entry point that is not available (``OpenGL.error.NullFunctionError``).
+
+    Also a NotImplementedError, the error texgl raises for everything it lacks.
+    """
 
 
 class NoContextError(Error):

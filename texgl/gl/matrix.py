@@ -10,18 +10,20 @@ from ..pipeline import transforms
 from . import _context as C
 from ._get_registry import getters
 from .constants import (
-    GL_COLOR, GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE,
-    GL_COLOR_MATRIX, GL_COLOR_MATRIX_STACK_DEPTH, GL_DEPTH_RANGE, GL_MATRIX_MODE,
+    GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE,
+    GL_DEPTH_RANGE, GL_MATRIX_MODE,
     GL_MAX_MODELVIEW_STACK_DEPTH, GL_MAX_PROJECTION_STACK_DEPTH, GL_MAX_TEXTURE_STACK_DEPTH,
     GL_MAX_VIEWPORT_DIMS, GL_MODELVIEW_MATRIX, GL_MODELVIEW_STACK_DEPTH,
     GL_PROJECTION_MATRIX, GL_PROJECTION_STACK_DEPTH, GL_TEXTURE_MATRIX,
     GL_TEXTURE_STACK_DEPTH, GL_TRANSPOSE_MODELVIEW_MATRIX, GL_TRANSPOSE_PROJECTION_MATRIX,
-    GL_TRANSPOSE_TEXTURE_MATRIX, GL_VIEWPORT, GL_MAX_COLOR_MATRIX_STACK_DEPTH,
+    GL_TRANSPOSE_TEXTURE_MATRIX, GL_VIEWPORT,
 )
 from ..state import limits
 
+# GL_COLOR (the colour matrix of the imaging subset) is not a mode: Mesa has
+# no GL_ARB_imaging, and glMatrixMode(GL_COLOR) is GL_INVALID_ENUM there too.
 _MODES = {int(GL_MODELVIEW): "modelview", int(GL_PROJECTION): "projection",
-          int(GL_TEXTURE): "texture", int(GL_COLOR): "color"}
+          int(GL_TEXTURE): "texture"}
 _MODE_ENUMS = {v: k for k, v in _MODES.items()}
 
 
@@ -195,18 +197,15 @@ getters({
     GL_MODELVIEW_MATRIX: lambda st: _gl_matrix(st.transform.modelview.top),
     GL_PROJECTION_MATRIX: lambda st: _gl_matrix(st.transform.projection.top),
     GL_TEXTURE_MATRIX: lambda st: _gl_matrix(st.texture.unit.matrix.top),
-    GL_COLOR_MATRIX: lambda st: _gl_matrix(st.transform.color.top),
     GL_TRANSPOSE_MODELVIEW_MATRIX: lambda st: st.transform.modelview.top.copy(),
     GL_TRANSPOSE_PROJECTION_MATRIX: lambda st: st.transform.projection.top.copy(),
     GL_TRANSPOSE_TEXTURE_MATRIX: lambda st: st.texture.unit.matrix.top.copy(),
     GL_MODELVIEW_STACK_DEPTH: lambda st: st.transform.modelview.depth,
     GL_PROJECTION_STACK_DEPTH: lambda st: st.transform.projection.depth,
     GL_TEXTURE_STACK_DEPTH: lambda st: st.texture.unit.matrix.depth,
-    GL_COLOR_MATRIX_STACK_DEPTH: lambda st: st.transform.color.depth,
     GL_MAX_MODELVIEW_STACK_DEPTH: lambda st: limits.MAX_MODELVIEW_STACK_DEPTH,
     GL_MAX_PROJECTION_STACK_DEPTH: lambda st: limits.MAX_PROJECTION_STACK_DEPTH,
     GL_MAX_TEXTURE_STACK_DEPTH: lambda st: limits.MAX_TEXTURE_STACK_DEPTH,
-    GL_MAX_COLOR_MATRIX_STACK_DEPTH: lambda st: 10,
     GL_VIEWPORT: lambda st: tuple(st.transform.viewport),
     GL_MAX_VIEWPORT_DIMS: lambda st: limits.MAX_VIEWPORT_DIMS,
     GL_DEPTH_RANGE: lambda st: tuple(st.transform.depth_range),

@@ -35,7 +35,6 @@ class TransformState(Versioned):
         self.matrix_mode = "modelview"          # 'modelview' | 'projection' | 'texture' | 'color'
         self.modelview = MatrixStack(limits.MAX_MODELVIEW_STACK_DEPTH)
         self.projection = MatrixStack(limits.MAX_PROJECTION_STACK_DEPTH)
-        self.color = MatrixStack(10)
         self.viewport = (0, 0, int(width), int(height))
         self.depth_range = (0.0, 1.0)
         self.normalize = False
