@@ -76,6 +76,3 @@ def test_draw_pixels_stencil_index_and_bitmap_indices():
     st = ctx.framebuffer.stencil
     assert st[2:4, 2:5].tolist() == [[1, 2, 3], [4, 5, 6]]
     assert st[6, :8].tolist() == [1, 0, 1, 0, 0, 0, 0, 0]
-    with pytest.raises(GLError) as e:
-        glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes(16))
-    assert e.value.err == GL_INVALID_OPERATION

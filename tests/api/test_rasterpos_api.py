@@ -52,7 +52,7 @@ def test_bitmap_advances_even_when_empty(ctx):
     ("glDrawPixels", (1, 1, GL.GL_TEXTURE_2D, GL.GL_UNSIGNED_BYTE, b"\0" * 4), GL.GL_INVALID_ENUM),
     ("glDrawPixels", (1, 1, GL.GL_RGBA, GL.GL_LINEAR, b"\0" * 4), GL.GL_INVALID_ENUM),
     ("glDrawPixels", (4, 4, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, b"\0" * 4), GL.GL_INVALID_OPERATION),
-    ("glDrawPixels", (1, 1, GL.GL_COLOR_INDEX, GL.GL_UNSIGNED_BYTE, b"\0"), GL.GL_INVALID_OPERATION),
+    ("glDrawPixels", (2, 2, GL.GL_COLOR_INDEX, GL.GL_UNSIGNED_BYTE, b"\0"), GL.GL_INVALID_OPERATION),
     ("glBitmap", (8, -1, 0, 0, 0, 0, b""), GL.GL_INVALID_VALUE),
     ("glBitmap", (8, 8, 0, 0, 0, 0, b"\0"), GL.GL_INVALID_OPERATION),
 ])

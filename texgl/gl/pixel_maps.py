@@ -5,9 +5,11 @@ immutable values (tuples), changed field by field (glPushAttrib(GL_PIXEL_MODE_BI
 saves and restores the fields).
 Scale and bias, the R_TO_R .. A_TO_A maps under GL_MAP_COLOR, depth scale and
 bias, index shift and offset and S_TO_S under GL_MAP_STENCIL apply to
-glDrawPixels, glReadPixels, glCopyPixels, glTexImage*, glTexSubImage*,
-glCopyTex*Image and glGetTexImage.  The colour-index maps (I_TO_I, I_TO_R ..
-I_TO_A) are stored and read back; texgl draws no colour-index images.
+glDrawPixels, glReadPixels, glCopyPixels, glTexImage*, glTexSubImage* and
+glCopyTex*Image -- not to glGetTexImage, which Mesa returns untransferred.
+The I_TO_R .. I_TO_A maps colour GL_COLOR_INDEX images (glDrawPixels,
+glTexImage*); I_TO_I, which only a colour-index framebuffer would use, is
+stored and read back.
 """
 
 from __future__ import annotations

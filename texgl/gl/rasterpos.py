@@ -4,9 +4,9 @@ glRasterPos*, glWindowPos*, glPixelZoom, glDrawPixels, glCopyPixels and glBitmap
 raster position is transformed exactly like a vertex (lighting, texgen and
 the texture matrix included); glDrawPixels and glBitmap then produce
 fragments that go through texturing, fog and the per-fragment operations
-like any primitive's; STENCIL_INDEX images go straight to the stencil buffer.
-Not supported: drawing COLOR_INDEX images (INVALID_OPERATION, documented),
-pixel maps and scale/bias.
+like any primitive's; STENCIL_INDEX images go straight to the stencil buffer;
+COLOR_INDEX images are turned into colours by the I_TO_R .. I_TO_A maps.
+The pixel transfer of spec 3.6.5 applies (:mod:`texgl.pipeline.pixel_transfer`).
 """
 
 from __future__ import annotations
@@ -185,9 +185,6 @@ def glDrawPixels(width, height, format, type, pixels):
     if ft is None:
         return
     fmt, ptype = ft
-    if fmt == PixelFormat.COLOR_INDEX:
-        return C.invalid_operation(op, *args, hint="texgl has no colour-index images (no "
-                                   "GL_PIXEL_MAP_I_TO_* lookups yet)")
     ctx = C.current()
     st = ctx.state
     store = pixel_stores(st).unpack
@@ -195,6 +192,8 @@ def glDrawPixels(width, height, format, type, pixels):
         if _not_rendering(ctx, "DRAW_PIXEL"):
             return
         return _draw_stencil(op, args, ctx, w, h, ptype, pixels, store)
+    if fmt == PixelFormat.COLOR_INDEX:
+        return _draw_color_index(op, args, ctx, w, h, ptype, pixels, store)
     buf = pixel_bytes(pixels, array_dtype(ptype))
     need = PT.required_bytes(fmt, ptype, w, h, 1, store)
     if buf is None or buf.size < need:
@@ -308,20 +307,59 @@ def _not_rendering(ctx, token: str) -> bool:
     return selection.pixel_rectangle(ctx, getattr(SEL, f"{token}_TOKEN"))
 
 
-def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
-    """glDrawPixels(GL_STENCIL_INDEX): the indices written to the stencil buffer at the
-    raster position, zoomed, within the scissor box and under the stencil write mask
-    (spec 3.6.4, 4.3.1); no fragments are made.  GL_BITMAP data gives indices 0 and 1."""
-    fb = ctx.framebuffer
+def _index_data(op, args, w, h, ptype, pixels, store):
+    """The client buffer of an index image (GL_BITMAP or a typed one), or None
+    after reporting data shorter than the image needs."""
     if ptype == PixelType.BITMAP:
         data = pixel_bytes(pixels, np.uint8)
         need = _bitmap_bytes(w, h, store)
     else:
         data = pixel_bytes(pixels, array_dtype(ptype))
-        need = PT.required_bytes(PixelFormat.STENCIL_INDEX, ptype, w, h, 1, store)
+        need = PT.required_bytes(PixelFormat.COLOR_INDEX, ptype, w, h, 1, store)
     if data is None or data.size < need:
-        return C.invalid_operation(op, *args, hint=f"pixel data is shorter than the {need} "
-                                   "bytes needed")
+        C.invalid_operation(op, *args, hint=f"pixel data is shorter than the {need} bytes needed")
+        return None
+    return data
+
+
+def _indices(data, w, h, ptype, store) -> np.ndarray:
+    """(h, w) int64 indices of an index image; GL_BITMAP data gives 0 and 1."""
+    if ptype == PixelType.BITMAP:
+        return _bitmap_bits(data, w, h, store).astype(np.int64)
+    return PT.unpack_indices(data, ptype, w, h, 1, store)[0]
+
+
+def _draw_color_index(op, args, ctx, w, h, ptype, pixels, store) -> None:
+    """glDrawPixels(GL_COLOR_INDEX) in RGBA mode: each index looked up in the
+    I_TO_R .. I_TO_A maps (spec 3.6.5), then drawn as a colour image.
+
+    As Mesa's state tracker does it (measured on softpipe), no other pixel
+    transfer applies: not INDEX_SHIFT / INDEX_OFFSET, and not the RGBA scale,
+    bias or MAP_COLOR maps (its glDrawPixels turns off the transfer operations
+    while unpacking, and its shader-side ones are for RGBA images)."""
+    data = _index_data(op, args, w, h, ptype, pixels, store)
+    if data is None or _not_rendering(ctx, "DRAW_PIXEL"):
+        return
+    rp = ctx.state.raster_pos
+    if not rp.valid or w == 0 or h == 0:
+        return
+    if not (math.isfinite(rp.window[0]) and math.isfinite(rp.window[1])):
+        return
+    if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
+        return
+    pt = ctx.state.pixel_transfer
+    image = PT.index_to_rgba(_indices(data, w, h, ptype, store), pt, shift_and_offset=False)
+    _draw_image(ctx, image, depth=False)
+
+
+def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
+    """glDrawPixels(GL_STENCIL_INDEX): the indices written to the stencil buffer at the
+    raster position, zoomed, within the scissor box and under the stencil write mask
+    (spec 3.6.4, 4.3.1); no fragments are made.  GL_BITMAP data gives indices 0 and 1."""
+    fb = ctx.framebuffer
+    data = _index_data(op, args, w, h, ptype, pixels, store)
+    if data is None:
+        return
     if not fb.has_stencil:
         return C.invalid_operation(op, *args, hint="the context has no stencil buffer")
     rp = ctx.state.raster_pos
@@ -329,12 +367,7 @@ def _draw_stencil(op, args, ctx, w, h, ptype, pixels, store) -> None:
         return
     if not V.fits(op, args, w * h * V.PIXEL_BYTES, f"a {w}x{h} image"):
         return
-    if ptype == PixelType.BITMAP:
-        idx = _bitmap_bits(data, w, h, store).astype(np.uint8)
-    else:
-        vals = PT.unpack_pixels(data, PixelFormat.STENCIL_INDEX, ptype, w, h, 1, store,
-                                normalized=False)[0][..., 0]
-        idx = (np.nan_to_num(vals).astype(np.int64) & 0xFF).astype(np.uint8)
+    idx = (_indices(data, w, h, ptype, store) & 0xFF).astype(np.uint8)
     idx = PT.transfer_stencil(idx, ctx.state.pixel_transfer)
     fb.flush()                  # earlier draws' stencil results come first
     _copy_stencil(ctx, idx, (0, 0))

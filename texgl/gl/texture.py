@@ -17,8 +17,9 @@ follows the spec except where noted:
   check of a too-small pixel buffer object);
 * a level too large for the maximum texture size at that level is
   INVALID_VALUE (Mesa: OUT_OF_MEMORY when the proxy test fails);
-* COLOR_INDEX client data is INVALID_ENUM (Mesa accepts it and maps the
-  indices through the pixel maps; texgl has no pixel maps: deviation).
+* COLOR_INDEX client data is turned into RGBA by INDEX_SHIFT, INDEX_OFFSET
+  and the I_TO_R .. I_TO_A maps, with no RGBA scale, bias or MAP_COLOR (Mesa's
+  unpacking of colour indices, measured on softpipe).
 
 Border texels are dropped, as Mesa does (``StripTextureBorder``): an image
 given with border 1 is stored without its outer texels and reports border
@@ -298,6 +299,9 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     store = pixel_stores(st).unpack
     if data is None:
         rgba = np.zeros((d, h, w, 4), np.float32)
+    elif fmt == PixelFormat.COLOR_INDEX:
+        idx = PT.unpack_indices(data, ptype, w, h, d, store)
+        rgba = PT.index_to_rgba(idx, C.current().state.pixel_transfer, shift_and_offset=True)
     elif fmt == PixelFormat.DEPTH_COMPONENT:
         comps = PT.unpack_pixels(data, fmt, ptype, w, h, d, store)
         rgba = np.zeros((d, h, w, 4), np.float32)
@@ -328,9 +332,6 @@ def _format_compatible(op, args, fmt: PixelFormat, texfmt: TexFormat) -> bool:
     """Client format vs internal format (spec 3.8.1: depth only with depth)."""
     if fmt in (PixelFormat.STENCIL_INDEX,):
         C.invalid_operation(op, *args, hint="stencil data cannot define a texture")
-        return False
-    if fmt == PixelFormat.COLOR_INDEX:
-        C.invalid_enum(op, *args, hint="COLOR_INDEX texture data is not supported by texgl")
         return False
     is_depth_tex = texfmt.base == BaseFormat.DEPTH_COMPONENT
     if is_depth_tex != (fmt == PixelFormat.DEPTH_COMPONENT):
@@ -764,12 +765,10 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = np.ascontiguousarray(img.texels[..., 0:1])
     else:
+        # No pixel transfer: Mesa's glGetTexImage applies neither scale/bias nor
+        # MAP_COLOR (measured on softpipe), though spec 6.1.4 routes it through
+        # glReadPixels' transfer.
         rgba = texels_for_readback(img.texels, img.base)
-        pt = C.current().state.pixel_transfer
-        if not pt.identity_color:
-            rgba = PT.transfer_rgba(rgba, pt)
-            if ptype not in (PixelType.FLOAT, PixelType.DOUBLE):
-                rgba = np.clip(rgba, 0.0, 1.0)
         if int(format) == ABGR:
             rgba = rgba[..., ::-1]
         comps = PT.from_rgba(rgba, fmt, luminance="red")

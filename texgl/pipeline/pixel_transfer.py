@@ -30,10 +30,10 @@ become 0 and a missing alpha 1.
 
 The pixel transfer operations of spec 3.6.5 are at the end: scale and bias,
 the RGBA maps under MAP_COLOR, depth scale and bias, index shift and offset
-and S_TO_S under MAP_STENCIL (:class:`PixelTransfer`).  Not provided: colour
-index images (the I_TO_* maps), the imaging subset (colour table,
-convolution, colour matrix); ``COLOR_INDEX`` and ``BITMAP`` data are not
-unpacked here.
+and S_TO_S under MAP_STENCIL (:class:`PixelTransfer`), and colour indices
+to RGBA through the I_TO_R .. I_TO_A maps (:func:`index_to_rgba`).  Not
+provided: the imaging subset (colour table, convolution, colour matrix),
+which Mesa lacks too; ``BITMAP`` data is not unpacked here.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ from .modes import PixelFormat, PixelType
 __all__ = [
     "PixelStore", "format_components", "type_info", "is_packed", "packed_format_ok",
     "group_layout", "required_bytes", "unpack_pixels", "unpack_rgba", "to_rgba",
-    "pack_pixels", "from_rgba",
+    "pack_pixels", "from_rgba", "unpack_indices", "index_to_rgba",
 ]
 
 
@@ -305,6 +305,25 @@ def unpack_pixels(data, fmt: PixelFormat, ptype: PixelType, width: int, height: 
     return _normalize(el, ptype)
 
 
+def unpack_indices(data, ptype: PixelType, width: int, height: int = 1, depth: int = 1,
+                   store: PixelStore = PixelStore()) -> np.ndarray:
+    """Colour or stencil indices of client memory, shape (depth, height, width), int64.
+
+    Index elements are not converted to floating point (spec 3.6.4,
+    "Conversion to floating-point" applies to components only): each is taken
+    as a 32-bit unsigned integer, as Mesa's ``extract_uint_indexes`` casts it
+    (a signed -1 becomes 0xFFFFFFFF; a float index is truncated).  Not BITMAP.
+    """
+    ptype = PixelType(ptype)
+    if width <= 0 or height <= 0 or depth <= 0:
+        return np.zeros((max(depth, 0), max(height, 0), max(width, 0)), np.int64)
+    el = _elements(data, PixelFormat.COLOR_INDEX, ptype, width, height, depth, store)
+    el = el.reshape(depth, height, width)
+    if ptype in (PixelType.FLOAT, PixelType.DOUBLE):
+        el = np.trunc(np.clip(np.nan_to_num(el.astype(np.float64)), -2.0 ** 62, 2.0 ** 62))
+    return el.astype(np.int64) & 0xFFFFFFFF
+
+
 def to_rgba(comps: np.ndarray, fmt: PixelFormat) -> np.ndarray:
     """Expand unpacked colour components to RGBA (spec 3.6.4).
 
@@ -525,15 +544,55 @@ def transfer_depth(z: np.ndarray, pt: PixelTransfer | None) -> np.ndarray:
     return np.asarray(z, np.float64) * pt.depth_scale + pt.depth_bias
 
 
+def _shift_and_offset(idx: np.ndarray, pt: PixelTransfer) -> np.ndarray:
+    """INDEX_SHIFT (left for positive, right for negative) then INDEX_OFFSET (spec 3.6.5)."""
+    v = np.asarray(idx, np.int64)
+    s = pt.index_shift
+    v = (v << s) if s >= 0 else (v >> -s)
+    return v + pt.index_offset
+
+
 def transfer_stencil(idx: np.ndarray, pt: PixelTransfer | None) -> np.ndarray:
     """INDEX_SHIFT / INDEX_OFFSET, then S_TO_S under MAP_STENCIL, of stencil indices."""
     if pt is None or pt.identity_stencil:
         return idx
-    v = np.asarray(idx, np.int64)
-    s = pt.index_shift
-    v = (v << s) if s >= 0 else (v >> -s)
-    v = v + pt.index_offset
+    v = _shift_and_offset(idx, pt)
     if pt.map_stencil:
         table = pt.map("s_to_s")
         v = table[v & (table.size - 1)].astype(np.int64)
     return (v & 0xFF).astype(np.uint8)
+
+
+_INDEX_MAPS = ("i_to_r", "i_to_g", "i_to_b", "i_to_a")
+
+
+def index_to_rgba(idx: np.ndarray, pt: PixelTransfer | None,
+                  shift_and_offset: bool = True) -> np.ndarray:
+    """Colour indices to float RGBA through the I_TO_R .. I_TO_A maps (spec 3.6.5,
+    "Conversion to RGB" of an index in RGBA mode).
+
+    Each map is indexed by the index masked to the map's size (a power of
+    two), as Mesa's ``_mesa_map_ci_to_rgba`` does; the default maps (one 0)
+    give transparent black.
+
+    Parameters
+    ----------
+    idx : ndarray of int64
+        From :func:`unpack_indices`.
+    pt : PixelTransfer
+    shift_and_offset : bool
+        Apply INDEX_SHIFT and INDEX_OFFSET first.  Mesa does for texture
+        images and not for glDrawPixels (measured on softpipe); neither path
+        applies I_TO_I or the RGBA scale, bias and maps to index data.
+
+    Returns
+    -------
+    ndarray of float32, shape idx.shape + (4,)
+    """
+    pt = pt if pt is not None else PixelTransfer()
+    v = _shift_and_offset(idx, pt) if shift_and_offset else np.asarray(idx, np.int64)
+    out = np.empty(v.shape + (4,), np.float32)
+    for c, name in enumerate(_INDEX_MAPS):
+        table = pt.map(name)
+        out[..., c] = table[v & (table.size - 1)]
+    return out

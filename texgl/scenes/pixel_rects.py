@@ -238,3 +238,50 @@ def pixel_transfer_scale_bias_maps(GL, GLU):
     GL.glDrawPixels(16, 16, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
     GL.glDisable(GL.GL_BLEND)
     GL.glPixelTransferf(GL.GL_ALPHA_SCALE, 1.0)
+
+
+@scene(96, 48, tags=("pixels", "pixel_transfer", "drawpixels", "texture", "color_index"))
+def color_index_images(GL, GLU):
+    """GL_COLOR_INDEX images in RGBA mode: glDrawPixels (zoomed, 8-bit, float and GL_BITMAP indices) and a texture, coloured by the I_TO_R .. I_TO_A maps, with INDEX_OFFSET on the texture."""
+    ortho(GL, 96, 48)
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    ramp = np.linspace(0.0, 1.0, 16)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_I_TO_R, 16, ramp)
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_I_TO_G, 8, ramp[::-2].copy())
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_I_TO_B, 4, (0.2, 0.9, 0.5, 0.0))
+    GL.glPixelMapfv(GL.GL_PIXEL_MAP_I_TO_A, 2, (1.0, 0.5))
+    y, x = np.mgrid[0:16, 0:16]
+    idx = ((x + 2 * y) % 37).astype(np.uint8)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glRasterPos2i(2, 2)
+    GL.glDrawPixels(16, 16, GL.GL_COLOR_INDEX, GL.GL_UNSIGNED_BYTE, idx)
+    # Zooms 1.4 and 1.2 put no pixel centre on an image pixel's edge: softpipe
+    # draws a zoomed image as a textured quad, and its rounding settles those ties.
+    GL.glPixelZoom(1.4, 1.2)
+    GL.glRasterPos2i(20, 2)
+    GL.glDrawPixels(16, 16, GL.GL_COLOR_INDEX, GL.GL_FLOAT, (idx.astype(np.float32) * 1.3))
+    GL.glPixelZoom(1.0, 1.0)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    GL.glRasterPos2i(46, 2)
+    GL.glDrawPixels(16, 16, GL.GL_COLOR_INDEX, GL.GL_UNSIGNED_SHORT, (idx.astype(np.uint16) * 3))
+    GL.glDisable(GL.GL_BLEND)
+    checker = np.packbits(((x // 2 + y // 4) % 2).astype(np.uint8), axis=1)
+    GL.glRasterPos2i(66, 2)
+    GL.glDrawPixels(16, 16, GL.GL_COLOR_INDEX, GL.GL_BITMAP, checker)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glPixelTransferi(GL.GL_INDEX_OFFSET, 5)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 16, 16, 0, GL.GL_COLOR_INDEX,
+                    GL.GL_UNSIGNED_BYTE, idx)
+    GL.glPixelTransferi(GL.GL_INDEX_OFFSET, 0)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glBegin(GL.GL_QUADS)
+    for s, t, px, py in ((0, 0, 2, 24.3), (1, 0, 34, 24.3), (1, 1, 34, 46.3), (0, 1, 2, 46.3)):
+        GL.glTexCoord2f(s, t)
+        GL.glVertex2f(px, py)
+    GL.glEnd()
+    GL.glDisable(GL.GL_TEXTURE_2D)
