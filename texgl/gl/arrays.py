@@ -9,6 +9,8 @@ same per-vertex records immediate mode produces.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from ..pipeline.modes import Primitive
@@ -38,6 +40,8 @@ _SPECS = {
     "texcoord": ((1, 2, 3, 4), (K.GL_SHORT, K.GL_INT, K.GL_FLOAT, K.GL_DOUBLE), False),
     "fog_coord": ((1,), (K.GL_FLOAT, K.GL_DOUBLE), False),
     "edge_flag": ((1,), (K.GL_UNSIGNED_BYTE,), False),
+    # Colour indices: kept for glGet / glGetPointerv; RGBA mode draws without them.
+    "index": ((1,), (K.GL_UNSIGNED_BYTE, K.GL_SHORT, K.GL_INT, K.GL_FLOAT, K.GL_DOUBLE), False),
 }
 _SPECS = {k: (s, tuple(int(t) for t in ts), n) for k, (s, ts, n) in _SPECS.items()}
 
@@ -89,6 +93,7 @@ def _pointer(op, name, size, type_, stride, pointer):
         data, offset = _decode_pointer(pointer, _DTYPES[int(type_)], int(size), int(stride)), 0
     arr.size, arr.type_name, arr.stride, arr.data = int(size), int(type_), int(stride), data
     arr.buffer, arr.offset = buffer, offset
+    arr.pointer = None if buffer is not None else pointer      # for glGetPointerv
 
 
 def _offset(pointer):
@@ -141,6 +146,67 @@ def glFogCoordPointer(type, stride, pointer):
 def glEdgeFlagPointer(stride, pointer):
     _pointer("glEdgeFlagPointer", "edge_flag", 1, K.GL_UNSIGNED_BYTE, stride, pointer)
 
+
+def glIndexPointer(type, stride, pointer):
+    """The colour-index array (spec 2.8); an RGBA context draws without it."""
+    _pointer("glIndexPointer", "index", 1, type, stride, pointer)
+
+
+def _address(pointer) -> int | None:
+    """The address of a client pointer argument, as PyOpenGL's glGetPointerv gives it."""
+    if pointer is None:
+        return None
+    if isinstance(pointer, np.ndarray):
+        return pointer.ctypes.data
+    if isinstance(pointer, ctypes.Array):
+        return ctypes.addressof(pointer)
+    if isinstance(pointer, ctypes.c_void_p):
+        return pointer.value
+    if isinstance(pointer, int):
+        return pointer or None
+    return None
+
+
+def glGetPointerv(pname):
+    """A vertex array's pointer, or the selection / feedback buffer (spec 6.1.11).
+
+    Returns the address (an int) of the array the pointer was set from when
+    it was a numpy or ctypes array; with a buffer object bound when the
+    pointer was set, the byte offset; None for a pointer never set.  For
+    other argument forms (lists, bytes), which texgl copies, the address of
+    texgl's copy.
+    """
+    op = "glGetPointerv"
+    if not C.outside_begin_end(op, (pname,)):
+        return None
+    st = C.current().state
+    key = int(pname)
+    if key == int(K.GL_SELECTION_BUFFER_POINTER):
+        return _address(st.selection.select_buffer)
+    if key == int(K.GL_FEEDBACK_BUFFER_POINTER):
+        return _address(st.selection.feedback_buffer)
+    get = _POINTER_PNAMES.get(key)
+    if get is None:
+        return C.invalid_enum(op, pname)
+    arr = get(st.arrays)
+    if arr.buffer is not None:
+        return arr.offset
+    got = _address(getattr(arr, "pointer", None))
+    if got is None and arr.data is not None:
+        got = arr.data.ctypes.data
+    return got
+
+
+_POINTER_PNAMES = {
+    int(K.GL_VERTEX_ARRAY_POINTER): lambda a: a.vertex,
+    int(K.GL_NORMAL_ARRAY_POINTER): lambda a: a.normal,
+    int(K.GL_COLOR_ARRAY_POINTER): lambda a: a.color,
+    int(K.GL_SECONDARY_COLOR_ARRAY_POINTER): lambda a: a.secondary_color,
+    int(K.GL_INDEX_ARRAY_POINTER): lambda a: a.index,
+    int(K.GL_TEXTURE_COORD_ARRAY_POINTER): lambda a: a.texcoord[a.client_active_texture],
+    int(K.GL_FOG_COORD_ARRAY_POINTER): lambda a: a.fog_coord,
+    int(K.GL_EDGE_FLAG_ARRAY_POINTER): lambda a: a.edge_flag,
+}
 
 glSecondaryColorPointerEXT = glSecondaryColorPointer
 glFogCoordPointerEXT = glFogCoordPointer
@@ -413,7 +479,8 @@ for _args in (("VERTEX", lambda a: a.vertex), ("COLOR", lambda a: a.color),
               ("TEXTURE_COORD", lambda a: a.texcoord[a.client_active_texture]),
               ("SECONDARY_COLOR", lambda a: a.secondary_color),
               ("FOG_COORD", lambda a: a.fog_coord, False),
-              ("EDGE_FLAG", lambda a: a.edge_flag, False, False)):
+              ("EDGE_FLAG", lambda a: a.edge_flag, False, False),
+              ("INDEX", lambda a: a.index, False)):
     getters(_array_getters(*_args))
 
 getters({K.GL_CLIENT_ACTIVE_TEXTURE: lambda st: int(K.GL_TEXTURE0) + st.arrays.client_active_texture})

@@ -56,14 +56,17 @@ _TEXTURE_CAPS = {
     K.GL_TEXTURE_CUBE_MAP: TextureTarget.TEXTURE_CUBE_MAP,
 }
 
-# GL 1.5 capabilities whose stages arrive in later issues: the flag is stored
-# and queryable (glIsEnabled, glPushAttrib) so programs run; see README "Status".
+# Capabilities that have nothing to act on in texgl's contexts: the index logic
+# op needs a colour-index buffer, the multisample ones a multisample buffer
+# (GL_SAMPLE_BUFFERS is 0, as on Mesa's OSMesa contexts; spec 3.2.1 then skips
+# them).  The flag is stored and queryable (glIsEnabled, glPushAttrib).
 _STORED_CAPS = [
     K.GL_INDEX_LOGIC_OP,
     K.GL_MULTISAMPLE, K.GL_SAMPLE_ALPHA_TO_COVERAGE, K.GL_SAMPLE_ALPHA_TO_ONE,
     K.GL_SAMPLE_COVERAGE,
 ]
 _STORED_CAPS = {int(c) for c in _STORED_CAPS}
+_MULTISAMPLE = int(K.GL_MULTISAMPLE)
 # Antialiasing softpipe draws (its aaline / aapoint stages) and texgl does not yet:
 # the state is kept (glPushAttrib, queries) and enabling warns.  (Polygon smoothing
 # softpipe does not draw either, so GL_POLYGON_SMOOTH does not warn.)
@@ -144,7 +147,7 @@ def is_enabled(st, cap):
     if key in _TEXGEN_CAPS:
         return st.texture.unit.texgen_enabled[_TEXGEN_CAPS[key]]
     if key in _STORED_CAPS:
-        return st.stored_enables.get(key, False)
+        return st.stored_enables.get(key, key == _MULTISAMPLE)   # MULTISAMPLE starts on
     if key in _CLIENT_ARRAYS:
         return _client_array(st, key).enabled
     return None

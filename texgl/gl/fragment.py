@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from ..pipeline.modes import LogicOp
+from . import _check as V
 from . import _context as C
 from ._arrays import pad_params
 from . import _decode as D
@@ -339,4 +340,29 @@ getters({
     K.GL_DOUBLEBUFFER: lambda st: C.current().doublebuffer, K.GL_RGBA_MODE: lambda st: True,
     K.GL_DRAW_BUFFER: lambda st: st.fragment.draw_buffer,
     K.GL_READ_BUFFER: lambda st: st.fragment.read_buffer,
+})
+
+
+def glSampleCoverage(value, invert):
+    """The sample coverage value and inversion (spec 4.1.3).
+
+    texgl's contexts have no multisample buffer (GL_SAMPLE_BUFFERS 0, like
+    Mesa's OSMesa contexts), so coverage is never applied (spec 3.2.1); the
+    values are kept and queried.  ``value`` is clamped to [0, 1].
+    """
+    v = V.number("glSampleCoverage", "value", value)
+    inv = bool(V.integer("glSampleCoverage", "invert", invert))
+    if C.outside_begin_end("glSampleCoverage", (value, invert)):
+        ms = C.current().state.multisample
+        ms.coverage_value = min(max(v, 0.0), 1.0) if v == v else 0.0
+        ms.coverage_invert = inv
+
+
+glSampleCoverageARB = glSampleCoverage
+
+getters({
+    K.GL_SAMPLE_COVERAGE_VALUE: lambda st: st.multisample.coverage_value,
+    K.GL_SAMPLE_COVERAGE_INVERT: lambda st: st.multisample.coverage_invert,
+    K.GL_SAMPLE_BUFFERS: lambda st: 0,
+    K.GL_SAMPLES: lambda st: 0,
 })

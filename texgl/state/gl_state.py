@@ -56,6 +56,7 @@ class CurrentState:
         self.secondary_color = (0.0, 0.0, 0.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
         self.fog_coord = 0.0
+        self.index = 1.0                 # the current colour index (unused in RGBA mode)
         self.texcoords = [(0.0, 0.0, 0.0, 1.0) for _ in range(limits.MAX_TEXTURE_UNITS)]
         self.edge_flag = True
         self._record = None
@@ -160,6 +161,10 @@ class FragmentState(Versioned):
         self.clear_accum = (0.0, 0.0, 0.0, 0.0)     # glClearAccum (spec 4.2.3)
         self.clear_depth = 1.0
         self.clear_stencil = 0
+        # Colour-index buffer state (spec 4.2.2-4.2.3): kept and queryable; an RGBA
+        # context has no index buffer for it to act on.
+        self.clear_index = 0.0
+        self.index_mask = 0xFFFFFFFF
         self.draw_buffer = 0x0404            # GL_FRONT (single-buffered offscreen context)
         self.read_buffer = 0x0404
 
@@ -192,14 +197,18 @@ class ClientArray:
         # the byte offset into it; the data is decoded at draw time.
         self.buffer = None
         self.offset = 0
+        self.pointer = None       # the client argument, for glGetPointerv
 
     def snapshot(self):
         return (self.enabled, self.size, self.type_name, self.stride, self.data,
-                self.buffer, self.offset)
+                self.buffer, self.offset, self.pointer)
 
     def restore(self, snap):
+        """Set from :meth:`snapshot`, or from a 7-tuple without the pointer (a
+        display list's captured array, whose pointer stays unset)."""
         (self.enabled, self.size, self.type_name, self.stride, self.data,
-         self.buffer, self.offset) = snap
+         self.buffer, self.offset) = snap[:7]
+        self.pointer = snap[7] if len(snap) > 7 else None
 
 
 class ClientArrays:
@@ -277,6 +286,19 @@ class SelectionState:
         self.feedback_type = None
         self.feedback_used = 0
         self.feedback_overflow = False
+
+
+class MultisampleState:
+    """glSampleCoverage (spec 3.2.1, 4.1.3).
+
+    texgl's contexts have no multisample buffer (GL_SAMPLE_BUFFERS is 0, as on
+    Mesa's OSMesa contexts), and then the spec performs no multisample
+    rasterization or coverage operations: the values are kept and queried.
+    """
+
+    def __init__(self):
+        self.coverage_value = 1.0
+        self.coverage_invert = False
 
 
 class PixelStoreState:
@@ -371,6 +393,7 @@ class GLState:
         self.buffers = BufferState()
         self.raster_pos = RasterPosState()
         self.selection = SelectionState()     # glRenderMode (spec 5.2, 5.3)
+        self.multisample = MultisampleState()  # glSampleCoverage (spec 4.1.3)
         self.pixel_transfer = PixelTransfer()  # glPixelTransfer, glPixelMap (spec 3.6.5)
         self.error = 0                    # first unreported GL error (spec 2.5)
         self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd
