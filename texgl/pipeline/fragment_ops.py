@@ -149,6 +149,9 @@ class FragmentOpsParams:
         glColorMask.
     logic_op : LogicOp or None
         GL_COLOR_LOGIC_OP's operation (spec 4.1.10); it replaces blending.
+    query_slot : int
+        The scene slot counting samples for the active occlusion query
+        (spec 4.1.7), or -1.
     """
 
     scissor: tuple | None = None
@@ -159,6 +162,7 @@ class FragmentOpsParams:
     blend: BlendParams | None = None
     color_mask: tuple = (True, True, True, True)
     logic_op: LogicOp | None = None
+    query_slot: int = -1
 
 
 def _clamp01(v: float) -> float:
@@ -176,6 +180,7 @@ def pack_fragment_ops(params: FragmentOpsParams, ints: np.ndarray, floats: np.nd
     (S_X0..S_Y1).  Without a depth or stencil buffer that test is off: it
     passes and writes nothing (spec 4.1.5-4.1.6).
     """
+    ints[L.S_QUERY] = params.query_slot
     if params.alpha_test is not None:
         func, ref = params.alpha_test
         ints[L.S_ALPHA_ON] = 1

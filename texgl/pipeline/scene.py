@@ -64,6 +64,13 @@ class _Grow:
         return b
 
 
+class SampleCounter:
+    """What an occlusion query counts: the samples that passed (spec 4.1.7)."""
+
+    def __init__(self):
+        self.samples = 0
+
+
 class Scene:
     """The primitives, clears and states of one framebuffer's pending frame.
 
@@ -97,6 +104,11 @@ class Scene:
         self.frag_z = np.empty(0, np.float64)
         self.frag_rgba = np.empty((0, 4), np.float32)
         self._tex_lists = {}             # tuple of blob ids -> typed List (kept while used)
+        # Occlusion queries: the counter each slot adds to (state rows name the
+        # slot, layout.S_QUERY), and the slots of ended queries whose draws may
+        # still be pending (freed after the next execution).
+        self.query_counters = [None] * L.MAX_QUERY_SLOTS
+        self._ended_queries = set()
         self._reset()
 
     def _reset(self):
@@ -233,6 +245,34 @@ class Scene:
             self.box[p] = (x0, max(y1 - fb.tile, 0), min(x0 + fb.tile, fb.width), y1)
             self.n += 1
 
+    # --- occlusion queries (spec 4.1.7) ------------------------------------------------
+
+    def open_query(self, counter: SampleCounter) -> int:
+        """A slot whose passing fragments are added to ``counter``; executes the
+        pending frame first when every slot is taken."""
+        if None not in self.query_counters:
+            self.fb.execute()
+        slot = self.query_counters.index(None)
+        self.query_counters[slot] = counter
+        return slot
+
+    def close_query(self, slot: int) -> None:
+        """No more draws count into ``slot``; it is reused once the draws already
+        recorded for it have run."""
+        if self.n == 0:
+            self.query_counters[slot] = None
+        else:
+            self._ended_queries.add(slot)
+
+    def _count_samples(self, lane_samples) -> None:
+        totals = np.sum(lane_samples, axis=0) if len(lane_samples) else ()
+        for slot, total in enumerate(totals):
+            if total and self.query_counters[slot] is not None:
+                self.query_counters[slot].samples += int(total)
+        for slot in self._ended_queries:
+            self.query_counters[slot] = None
+        self._ended_queries.clear()
+
     # --- execution --------------------------------------------------------------------
 
     def _texture_list(self):
@@ -251,6 +291,7 @@ class Scene:
     def execute(self) -> None:
         """Run the frame: bin, then shade every tile (kernels/tile.py); then start anew."""
         if self.n == 0:
+            self._count_samples([])
             return
         prefetch.wait()        # a helper may be compiling the kernels below (prefetch.py)
         fb = self.fb
@@ -270,16 +311,22 @@ class Scene:
         shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
         link = _links(self)
         futures = []
+        samples = []           # each lane counts query samples into its own row
         try:
             if serial:
-                execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link)
+                samples.append(np.zeros(L.MAX_QUERY_SLOTS, np.int64))
+                execute_lane(lane_tiles, scene_t, state_t, fb_t, tex, shaders, link, samples[0])
             else:
                 lanes = [lane_tiles[lane_start[i]:lane_start[i + 1]]
                          for i in range(lane_start.shape[0] - 1)]
+                lanes = [lane for lane in lanes if lane.shape[0]]
+                samples = [np.zeros(L.MAX_QUERY_SLOTS, np.int64) for _ in lanes]
                 futures = [_pool().submit(execute_lane, lane, scene_t, state_t, fb_t, tex,
-                                          shaders, link) for lane in lanes if lane.shape[0]]
+                                          shaders, link, counts)
+                           for lane, counts in zip(lanes, samples)]
                 for f in futures:
                     f.result()
+            self._count_samples(samples)
         finally:
             # Whatever happened (an error, Ctrl-C), no lane is left writing and the
             # frame is not run a second time by the next flush.

@@ -3,6 +3,8 @@ and interpenetrating geometry in perspective (spec 4.1.6)."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from ._registry import scene
 from ._util import checker, make_texture, ortho
 
@@ -168,3 +170,74 @@ def polygon_offset_factor_and_units(GL, GLU):
     tilted(4, (1.0, 1.0, 0.0))
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
     GL.glDisable(GL.GL_POLYGON_OFFSET_LINE)
+
+
+@scene(96, 64, tags=("depth", "occlusion_query", "stencil", "alpha_test"))
+def occlusion_query_counts(GL, GLU):
+    """Occlusion queries (GL_SAMPLES_PASSED) around occluded, stencilled, alpha-tested and colour-masked draws; each count is drawn as a bar so the image shows it."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    GL.glClearStencil(0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    queries = [int(q) for q in GL.glGenQueries(5)]
+    # An occluder in front (z = -0.5 in eye space is nearer than -0.9).
+    GL.glColor3f(0.4, 0.4, 0.45)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y in ((10, 20), (40, 20), (40, 60), (10, 60)):
+        GL.glVertex3f(x, y, 0.5)
+    GL.glEnd()
+
+    def counted(q, draw):
+        GL.glBeginQuery(GL.GL_SAMPLES_PASSED, q)
+        draw()
+        GL.glEndQuery(GL.GL_SAMPLES_PASSED)
+
+    def disc(cx, cy, r, z, rgb):
+        GL.glColor3f(*rgb)
+        GL.glBegin(GL.GL_TRIANGLE_FAN)
+        GL.glVertex3f(cx, cy, z)
+        for i in range(33):
+            a = 2 * np.pi * i / 32
+            GL.glVertex3f(cx + r * np.cos(a), cy + r * np.sin(a), z)
+        GL.glEnd()
+
+    counted(queries[0], lambda: disc(20, 40, 12, -0.5, (0.9, 0.3, 0.2)))      # behind: partly hidden
+    counted(queries[1], lambda: disc(44, 40, 9, 0.9, (0.2, 0.8, 0.3)))        # in front
+    # Stencil: only where a previous mask was written.
+    GL.glEnable(GL.GL_STENCIL_TEST)
+    GL.glStencilFunc(GL.GL_ALWAYS, 1, 0xFF)
+    GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_REPLACE)
+    GL.glColorMask(False, False, False, False)
+    GL.glDepthMask(False)
+    counted(queries[2], lambda: disc(70, 44, 8, 0.0, (1, 1, 1)))              # colour-masked: counts
+    GL.glColorMask(True, True, True, True)
+    GL.glDepthMask(True)
+    GL.glStencilFunc(GL.GL_EQUAL, 1, 0xFF)
+    GL.glStencilOp(GL.GL_KEEP, GL.GL_KEEP, GL.GL_KEEP)
+    counted(queries[3], lambda: GL.glRectf(60, 30, 88, 50))                   # only the disc
+    GL.glDisable(GL.GL_STENCIL_TEST)
+    # Alpha test: half of a ramp passes.
+    GL.glEnable(GL.GL_ALPHA_TEST)
+    GL.glAlphaFunc(GL.GL_GREATER, 0.5)
+
+    def ramp():
+        GL.glBegin(GL.GL_QUADS)
+        GL.glColor4f(0.3, 0.5, 0.9, 0.0)
+        GL.glVertex3f(50, 54, 0)
+        GL.glColor4f(0.3, 0.5, 0.9, 1.0)
+        GL.glVertex3f(90, 54, 0)
+        GL.glVertex3f(90, 62, 0)
+        GL.glColor4f(0.3, 0.5, 0.9, 0.0)
+        GL.glVertex3f(50, 62, 0)
+        GL.glEnd()
+    counted(queries[4], ramp)
+    GL.glDisable(GL.GL_ALPHA_TEST)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    # The counts as bars: 4 samples per pixel of length, one row each.
+    for i, q in enumerate(queries):
+        n = int(GL.glGetQueryObjectuiv(q, GL.GL_QUERY_RESULT))
+        assert GL.glGetQueryObjectuiv(q, GL.GL_QUERY_RESULT_AVAILABLE)
+        GL.glColor3f(1.0, 0.85, 0.2)
+        GL.glRectf(2, 2 + 3 * i, 2 + n / 4.0, 4 + 3 * i)
+    GL.glDeleteQueries(5, queries)

@@ -117,6 +117,8 @@ def _fragment_group(name: str) -> str:
         return "accum_buffer"
     if name.startswith("read_"):
         return "pixel_mode"
+    if name == "query_slot":
+        return "none"      # the active query is no attribute group's (spec 6.1.14)
     return "color_buffer"  # alpha test, blend, dither, logic op, masks, clear colour
 
 

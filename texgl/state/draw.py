@@ -35,6 +35,7 @@ def fragment_ops_params(st) -> FragmentOpsParams:
                           tuple(fr.blend_color)) if fr.blend else None,
         color_mask=_written_channels(fr),
         logic_op=fr.logic_op if fr.color_logic_op else None,
+        query_slot=fr.query_slot,
     )
 
 

@@ -165,6 +165,9 @@ class FragmentState(Versioned):
         # context has no index buffer for it to act on.
         self.clear_index = 0.0
         self.index_mask = 0xFFFFFFFF
+        # The scene slot of the active occlusion query (texgl.gl.queries), or -1:
+        # draws count their passing samples into it.  Not attribute state.
+        self.query_slot = -1
         self.draw_buffer = 0x0404            # GL_FRONT (single-buffered offscreen context)
         self.read_buffer = 0x0404
 
@@ -394,6 +397,8 @@ class GLState:
         self.raster_pos = RasterPosState()
         self.selection = SelectionState()     # glRenderMode (spec 5.2, 5.3)
         self.multisample = MultisampleState()  # glSampleCoverage (spec 4.1.3)
+        from .queries import QueryState
+        self.queries = QueryState()           # occlusion queries (spec 4.1.7)
         self.pixel_transfer = PixelTransfer()  # glPixelTransfer, glPixelMap (spec 3.6.5)
         self.error = 0                    # first unreported GL error (spec 2.5)
         self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd

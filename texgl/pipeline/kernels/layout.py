@@ -102,7 +102,10 @@ S_LOGIC_ON = S_LIGHTS_I + MAX_LIGHTS * 3       # 1: GL_COLOR_LOGIC_OP (blending 
 S_LOGIC_OP = S_LOGIC_ON + 1                    # modes.LogicOp
 S_POLY_STIPPLE = S_LOGIC_OP + 1                # 1: GL_POLYGON_STIPPLE on this row's triangles
 S_STIPPLE_ROWS = S_POLY_STIPPLE + 1            # 32 rows, bit x of row y: pixel (x, y) mod 32
-N_STATE_I = S_STIPPLE_ROWS + 32
+S_QUERY = S_STIPPLE_ROWS + 32                  # occlusion query slot counting samples, or -1
+N_STATE_I = S_QUERY + 1
+#: Occlusion queries a frame can count at once (scene.QUERY_SLOTS; more flush the frame).
+MAX_QUERY_SLOTS = 16
 
 # float row
 F_ALPHA_REF = 0

@@ -54,7 +54,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_FOG_ON, S_K, S_NUNITS, S_SRC_ALPHA, S_SRC_RGB, S_STENCIL_FAIL,
                      S_STENCIL_FUNC, S_STENCIL_ON, S_STENCIL_REF, S_STENCIL_VMASK,
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
-                     S_Y0, S_Y1, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
+                     S_Y0, S_Y1, S_QUERY, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_PROCEDURAL, U_DEPTH, U_COMPARE, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
@@ -82,7 +82,7 @@ SHADE = KernelSignature("shader", types.none(
     types.int64, types.boolean, types.int64, _a(types.float64, 1), _a(types.float32, 3),
     _a(types.float32, 2), _a(types.float32, 3), _a(types.float32, 3), _a(types.float32, 2),
     _a(types.int64, 2), _a(types.float32, 3), _a(types.float64, 2), _a(types.uint8, 1),
-    _a(types.float32, 3), _a(types.uint32, 1), _a(types.int64, 1)))
+    _a(types.float32, 3), _a(types.uint32, 1), _a(types.int64, 1), _a(types.int64, 1)))
 _shade = SHADE.call
 _sample = SAMPLE_UNIT.call
 _procedural = PROCEDURAL_UNIT.call
@@ -702,9 +702,10 @@ def _compact(m, alive, pos, po, zq, fxy):
 @njit(cache=True, error_model="numpy")
 def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgba, tex,
                  color, colorf, depth, stencil, hs, has_alpha, dbits, inv, src, extra, tc, dv, sf,
-                 sv, vals, fxy, alive, arg, words, links):
+                 sv, vals, fxy, alive, arg, words, links, samples):
     """Shade fragments 0..m-1 (positions ``pos``) of primitives of one kind and
-    state, in order, and write them.
+    state, in order, and write them.  The fragments that pass every test are
+    counted in ``samples[si[S_QUERY]]`` while an occlusion query is active.
 
     Fragment i's planes start at ``po[i]`` (``single``: one primitive, all at
     ``po[0]``).  Explicit fragments (FRAGMENTS: pixel rectangles) carry their
@@ -834,6 +835,14 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
         _alpha_test(si, sfl, m, col, alive)
     if tests and not early:
         _depth_stencil(si, m, pos, zq, alive, depth, stencil)
+    q = si[S_QUERY]
+    if q >= 0:
+        # GL_SAMPLES_PASSED (spec 4.1.7): the fragments that pass the depth test,
+        # i.e. every test; one sample per fragment without multisampling.
+        passed = np.int64(0)
+        for i in range(m):
+            passed += alive[i]
+        samples[q] += passed
     _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, links)
 
 
@@ -992,7 +1001,7 @@ def _next_fragments(frag_xy, f, end, bx0, by0, bx1, by1, pos):
 
 
 @njit(cache=True, error_model="numpy")
-def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
+def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
     """Run tile ``t``'s bin in order: clears and primitives.
 
     The covered pixels of consecutive primitives of one kind and state are
@@ -1031,7 +1040,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
                 batch_kind, po, _single(po, m), state_i[batch_state], state_f[batch_state], m,
                 pos, zq, planes, frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs,
                 has_alpha, dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words,
-                links)
+                links, samples)
             m = 0
         if last:
             break
@@ -1070,7 +1079,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
                         np.int64(kind), po, True, si, state_f[sidx], n, pos, zq, planes,
                         frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha,
                         dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words,
-                        links)
+                        links, samples)
             continue
         n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
         batch_kind = kind
@@ -1089,7 +1098,8 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links):
                 _shade(shaders[sidx])(
                     np.int64(kind), po, _single(po, m), si, state_f[sidx], m, pos, zq, planes,
                     frag_z, frag_rgba, tex, color, colorf, depth, stencil, hs, has_alpha, dbits,
-                    inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words, links)
+                    inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words, links,
+                    samples)
                 m = 0
 
 
@@ -1100,16 +1110,17 @@ def _single(po, m):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def execute_lane(tiles, scene_t, state_t, fb_t, tex, shaders, links):
+def execute_lane(tiles, scene_t, state_t, fb_t, tex, shaders, links, samples):
     """Run ``tiles`` in order on the calling thread (the scene gives each thread a lane).
 
     ``shaders`` holds, per state row, the entry point of the shader that
     row uses (:data:`SHADE`); ``links`` the entry points the shaders call
-    (``LINK_*``).  Releases the GIL, so lanes run on Python threads.
+    (``LINK_*``); ``samples`` the lane's own occlusion-query counters.
+    Releases the GIL, so lanes run on Python threads.
     """
     scratch = _scratch(fb_t[5][CFG_TILE])
     for j in range(tiles.shape[0]):
-        run_tile(tiles[j], scene_t, state_t, fb_t, tex, scratch, shaders, links)
+        run_tile(tiles[j], scene_t, state_t, fb_t, tex, scratch, shaders, links, samples)
 
 
 # --------------------------------------------------------------------------
