@@ -205,6 +205,6 @@ def test_unimplemented_capabilities_warn_instead_of_drawing_silently(ctx):
     with pytest.warns(RuntimeWarning, match="GL_MULTISAMPLE"):
         GL.glEnable(GL.GL_MULTISAMPLE)
     assert GL.glIsEnabled(GL.GL_MULTISAMPLE)
-    with pytest.warns(RuntimeWarning, match="GL_LINE_SMOOTH"):
-        GL.glEnable(GL.GL_LINE_SMOOTH)
-    assert GL.glIsEnabled(GL.GL_LINE_SMOOTH)
+    with pytest.warns(RuntimeWarning, match="GL_INDEX_LOGIC_OP.*colour-index"):
+        GL.glEnable(GL.GL_INDEX_LOGIC_OP)
+    assert GL.glIsEnabled(GL.GL_INDEX_LOGIC_OP)

@@ -67,10 +67,9 @@ _STORED_CAPS = [
 ]
 _STORED_CAPS = {int(c) for c in _STORED_CAPS}
 _MULTISAMPLE = int(K.GL_MULTISAMPLE)
-# Antialiasing softpipe draws (its aaline / aapoint stages) and texgl does not yet:
-# the state is kept (glPushAttrib, queries) and enabling warns.  (Polygon smoothing
-# softpipe does not draw either, so GL_POLYGON_SMOOTH does not warn.)
-_UNDRAWN_CAPS = {int(K.GL_POINT_SMOOTH), int(K.GL_LINE_SMOOTH)}
+# GL_POINT_SMOOTH and GL_LINE_SMOOTH are drawn as softpipe draws them
+# (kernels/setup.py, kernels/tile.py); GL_POLYGON_SMOOTH softpipe does not draw,
+# so it is stored only, as there.
 
 # Texture coordinate generation switches of the active unit (spec 2.11.4): index s, t, r, q.
 _TEXGEN_CAPS = {int(K.GL_TEXTURE_GEN_S): 0, int(K.GL_TEXTURE_GEN_T): 1,
@@ -97,8 +96,6 @@ def _set_cap(op, cap, value):
         return
     st = C.current().state
     key = int(cap)
-    if value and key in _UNDRAWN_CAPS:
-        _warn_undrawn(key)
     if key in _CAPS:
         group, name = _CAPS[key]
         obj = getattr(st, group)
@@ -123,8 +120,10 @@ def _set_cap(op, cap, value):
 def _warn_undrawn(key: int) -> None:
     from .constants import CONSTANTS
     name = next((n for n, v in CONSTANTS.items() if v == key), hex(key))
-    warnings.warn(f"texgl does not implement {name}; it is stored but has no effect",
-                  RuntimeWarning, stacklevel=4)
+    why = ("texgl's contexts have no colour-index buffer" if key == int(K.GL_INDEX_LOGIC_OP)
+           else "texgl's contexts have no multisample buffer (GL_SAMPLE_BUFFERS is 0, as on "
+           "Mesa's OSMesa contexts)")
+    warnings.warn(f"{name} is stored but has no effect: {why}", RuntimeWarning, stacklevel=4)
 
 
 def glEnable(cap):

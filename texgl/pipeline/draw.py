@@ -75,6 +75,10 @@ class DrawParams:
     polygon_mode: tuple = (PolygonMode.FILL, PolygonMode.FILL)   # (front, back)
     point_size: float = 1.0
     line_width: float = 1.0
+    # Antialiasing (spec 3.3.2, 3.4.3) as softpipe draws it: GL_POINT_SMOOTH (not
+    # for sprites) and GL_LINE_SMOOTH.
+    point_smooth: bool = False
+    line_smooth: bool = False
     units: list = field(default_factory=list)          # [UnitParams], in unit order
     fog: FogParams | None = None
     clip_planes: np.ndarray | None = None              # (p, 4) eye-space planes
@@ -95,6 +99,7 @@ class DrawParams:
     # state changes; the matrices are filled in per draw):
     _backend: object = field(default=None, repr=False, compare=False)    # BackendState
     _backend_unstippled: object = field(default=None, repr=False, compare=False)
+    _backend_smooth: dict = field(default_factory=dict, repr=False, compare=False)
     _point_params: object = field(default=None, repr=False, compare=False)
     _static: object = field(default=None, repr=False, compare=False)     # front-end constants
     _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
@@ -122,15 +127,18 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     k = varying_width(params)
     flat = _flat(params, k)
     polygons = kind == 2                 # draw kinds: 0 points, 1 lines, 2 polygons
-    row = scene.state_row(backend_state(params, fb, polygons))
+    smooth = smoothing(params, kind)
+    if polygons and (params.line_smooth or params.point_smooth):
+        _warn_unsmoothed_polygon_edges(params)
+    row = scene.state_row(backend_state(params, fb, polygons, smooth))
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
-            point_params(params), params.fb_height, fb.width, _KIND_CODES)
+            point_params(params, smooth), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
                        scene.info, scene.box, scene.planes, _links(kind, params))
     if n < 0:
         # The frame's arrays are full: grow them (or run the frame) and draw again.
         scene.reserve(-n, words)
-        row = scene.state_row(backend_state(params, fb, polygons))
+        row = scene.state_row(backend_state(params, fb, polygons, smooth))
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
                            scene.geom, scene.info, scene.box, scene.planes, _links(kind, params))
     scene.commit(n, words)
@@ -166,8 +174,45 @@ class PointParams:
         return tuple(self.attenuation) != (1.0, 0.0, 0.0)
 
 
-def point_params(params: DrawParams) -> np.ndarray:
-    """The record kernel's point parameters (kernels/setup.py PP_*), made once per state."""
+def _warn_unsmoothed_polygon_edges(params: DrawParams) -> None:
+    """Warn (once per state) that polygons drawn as lines or points are not smoothed."""
+    modes = set(params.polygon_mode)
+    if "warned" in params._backend_smooth or not (
+            (params.line_smooth and PolygonMode.LINE in modes)
+            or (params.point_smooth and PolygonMode.POINT in modes)):
+        return
+    params._backend_smooth["warned"] = True
+    import warnings
+    warnings.warn("texgl draws the edges and vertices of polygons in glPolygonMode GL_LINE / "
+                  "GL_POINT without GL_LINE_SMOOTH / GL_POINT_SMOOTH antialiasing (Mesa "
+                  "smooths them)", RuntimeWarning, stacklevel=2)
+
+
+def smoothing(params: DrawParams, kind: int) -> int:
+    """layout.SMOOTH_POINTS or SMOOTH_LINES when a draw of ``kind`` (0 points,
+    1 lines, 2 polygons) is antialiased, else 0.
+
+    Polygons are not (softpipe draws no GL_POLYGON_SMOOTH either); their edges
+    and vertices in glPolygonMode GL_LINE / GL_POINT are drawn aliased, with a
+    warning (texgl.state.draw), where Mesa would smooth them."""
+    if kind == 0 and params.point_smooth:
+        return L.SMOOTH_POINTS
+    if kind == 1 and params.line_smooth:
+        return L.SMOOTH_LINES
+    return 0
+
+
+def point_params(params: DrawParams, smooth: int = 0) -> np.ndarray:
+    """The record kernel's point parameters (kernels/setup.py PP_*), made once per
+    state, with the draw's antialiasing (:func:`smoothing`)."""
+    if smooth:
+        got = params._backend_smooth.get(("pp", smooth))
+        if got is None:
+            from .kernels import setup as S
+            got = point_params(params).copy()
+            got[S.PP_SMOOTH] = smooth
+            params._backend_smooth[("pp", smooth)] = got
+        return got
     if params._point_params is not None:
         return params._point_params
     from .kernels import setup as S
@@ -264,6 +309,7 @@ def _static_constants(params: DrawParams) -> tuple:
     rflags[PR.RF_NPLANES] = nplanes
     if params.line_stipple is not None:
         rflags[PR.RF_STIPPLE_FACTOR], rflags[PR.RF_STIPPLE_PATTERN] = params.line_stipple
+    rflags[PR.RF_SMOOTH_LINES] = params.line_smooth
     vp = np.asarray(params.viewport, np.float64)
     dr = np.zeros(4, np.float64)
     dr[PR.DR_NEAR:PR.DR_FAR + 1] = params.depth_range
@@ -388,7 +434,7 @@ def _flat_columns(k: int, params) -> np.ndarray:
 
 # --- back-end state ------------------------------------------------------------------
 
-def backend_state(params: DrawParams, fb, polygons: bool = True) -> BackendState:
+def backend_state(params: DrawParams, fb, polygons: bool = True, smooth: int = 0) -> BackendState:
     """The draw's row of back-end state (kernels/layout.py S_* / F_*), made once per params.
 
     Texturing: every enabled unit's sampler, filter choice and combiner
@@ -398,6 +444,20 @@ def backend_state(params: DrawParams, fb, polygons: bool = True) -> BackendState
     """
     if params._backend is None:
         params._backend = _backend_row(params, fb)
+    if smooth:
+        # Antialiased points and lines (kernels/tile.py _smooth_coverage): their quads
+        # are never polygon-stippled (draw's AA stages bind a no-stipple rasterizer);
+        # a point's fragments may be killed, so its tests cannot run early.
+        got = params._backend_smooth.get(smooth)
+        if got is None:
+            b = params._backend
+            ints = b.ints.copy()
+            ints[L.S_SMOOTH] = smooth
+            ints[L.S_POLY_STIPPLE] = 0
+            if smooth == L.SMOOTH_POINTS:
+                ints[L.S_EARLY] = 0
+            got = params._backend_smooth[smooth] = BackendState(ints, b.floats, b.blobs)
+        return got
     if polygons or params.polygon_stipple is None:
         return params._backend
     # Lines and points are never polygon-stippled (spec 3.5.2), wide lines though

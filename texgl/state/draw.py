@@ -102,6 +102,10 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         polygon_mode=(ra.polygon_mode[Face.FRONT], ra.polygon_mode[Face.BACK]),
         point_size=ra.point_size,
         line_width=ra.line_width,
+        # GL_POINT_SMOOTH does nothing to point sprites (Mesa's state tracker turns
+        # smoothing off for them).
+        point_smooth=bool(ra.point_smooth) and not ra.point_sprite,
+        line_smooth=bool(ra.line_smooth),
         units=units,
         fog=fog,
         clip_planes=np.array(planes) if planes else None,

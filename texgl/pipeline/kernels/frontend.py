@@ -20,7 +20,9 @@ from numba import njit
 from .link import INTERNAL, KernelSignature
 from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
                          clip_triangles, line_stage, point_stage, triangle_stage)
-from .setup import PP_SPRITE, setup_lines, setup_points, setup_sprites, setup_triangles
+from .layout import AA_WORDS, SMOOTH_LINES, SMOOTH_POINTS
+from .setup import (PP_SMOOTH, PP_SPRITE, setup_lines, setup_points, setup_smooth_lines,
+                    setup_smooth_points, setup_sprites, setup_triangles)
 from .vertex import LIGHT_PASS, light_pass, vertex_stage
 
 # The stages are called through their addresses (kernels/link.py), so each
@@ -211,7 +213,12 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
                                    planes)
         elif kind == RUN_LINES:
             sel = lines[s0:s0 + cnt]
-            if line_width > 1.0:
+            if point_params[PP_SMOOTH] == SMOOTH_LINES:
+                sel32 = sel.astype(np.int32)
+                a, b = setup_smooth_lines(sel32, win, attrs, flat, line_width, hs, width,
+                                          kinds_code[0], state, start + n, pstart + w, kinds,
+                                          states, geoms, infos, boxes, planes)
+            elif line_width > 1.0:
                 P, pv = wide_line_quads(win, sel, line_width)
                 a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state,
                                        start + n, pstart + w, kinds, states, geoms, infos,
@@ -224,6 +231,11 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
                 a, b = setup_lines(sel32, win, attrs, flat, hs, width, kinds_code[1], state,
                                    start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                    planes)
+        elif point_params[PP_SMOOTH] == SMOOTH_POINTS:
+            sel = points[s0:s0 + cnt].astype(np.int32)
+            a, b = setup_smooth_points(sel, win, attrs, flat, point_params, hs, width,
+                                       kinds_code[0], state, start + n, pstart + w, kinds,
+                                       states, geoms, infos, boxes, planes)
         elif point_params[PP_SPRITE] != 0:
             sel = points[s0:s0 + cnt].astype(np.int32)
             a, b = setup_sprites(sel, win, attrs, flat, point_params, hs, width, kinds_code[0],
@@ -241,6 +253,8 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
 
 @njit(cache=True, error_model="numpy")
 def _needs(runs, wide, sprites):
+    """Primitives the runs set up: two triangles for each wide line and each sprite
+    (``wide`` and ``sprites`` also stand for smooth lines and points)."""
     prims = 0
     for r in range(runs.shape[0]):
         c = runs[r, 2]
@@ -264,8 +278,9 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
         kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
         tex_mats, rflags, planes, vp, depth_range, links)
-    prims = _needs(runs, line_width > 1.0, point_params[PP_SPRITE] != 0)
-    words = prims * 3 * (attrs.shape[1] + 2)
+    smooth = point_params[PP_SMOOTH] != 0
+    prims = _needs(runs, line_width > 1.0 or smooth, point_params[PP_SPRITE] != 0 or smooth)
+    words = prims * (3 * (attrs.shape[1] + 2) + (AA_WORDS if smooth else 0))
     if prims == 0:
         return 0, 0
     if start + prims > kinds.shape[0] or pstart + words > plane_words.shape[0]:

@@ -103,7 +103,13 @@ S_LOGIC_OP = S_LOGIC_ON + 1                    # modes.LogicOp
 S_POLY_STIPPLE = S_LOGIC_OP + 1                # 1: GL_POLYGON_STIPPLE on this row's triangles
 S_STIPPLE_ROWS = S_POLY_STIPPLE + 1            # 32 rows, bit x of row y: pixel (x, y) mod 32
 S_QUERY = S_STIPPLE_ROWS + 32                  # occlusion query slot counting samples, or -1
-N_STATE_I = S_QUERY + 1
+S_SMOOTH = S_QUERY + 1                         # SMOOTH_POINTS / SMOOTH_LINES: AA coverage, or 0
+N_STATE_I = S_SMOOTH + 1
+#: Antialiased primitives (kernels/setup.py setup_smooth_*): the row's S_SMOOTH, and
+#: the words that follow each of their triangles' k + 2 attribute planes.
+SMOOTH_POINTS = 1
+SMOOTH_LINES = 2
+AA_WORDS = 9
 #: Occlusion queries a frame can count at once (scene.QUERY_SLOTS; more flush the frame).
 MAX_QUERY_SLOTS = 16
 

@@ -45,7 +45,8 @@ RF_NPLANES = 5        # all clip planes: the 6 of the view volume, then the user
 RF_OFFSET = 6         # polygon offset (spec 3.5.5) per polygon mode: bit POINT 1, LINE 2, FILL 4
 RF_STIPPLE_FACTOR = 7   # glLineStipple's factor under GL_LINE_STIPPLE, 0: off (spec 3.4.2)
 RF_STIPPLE_PATTERN = 8  # its 16-bit pattern
-RFLAGS = 9
+RF_SMOOTH_LINES = 9     # GL_LINE_SMOOTH: the stipple counts the lines' Euclidean length
+RFLAGS = 10
 
 # The depth-range array (float64 (4,)): glDepthRange's near and far, then polygon
 # offset's factor and its units already times softpipe's 2 x minimum resolvable
@@ -628,8 +629,8 @@ def _stipple_resets(modes, starts, total):
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs, out_lines,
-                  n0):
+def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, out_win, out_attrs,
+                  out_lines, n0):
     """One pass of :func:`stipple_lines`; with ``out_lines`` empty it only counts.
     Returns (segments, new vertices)."""
     f32 = np.float32
@@ -643,7 +644,10 @@ def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_a
         b = lines[s, 1]
         x0, y0 = f32(win[a, 0]), f32(win[a, 1])
         x1, y1 = f32(win[b, 0]), f32(win[b, 1])
-        length = max(abs(x1 - x0), abs(y1 - y0))
+        if smooth:
+            length = np.sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0))
+        else:
+            length = max(abs(x1 - x0), abs(y1 - y0))
         steps = int(np.ceil(length)) if np.isfinite(length) else 0
         if reset[src[s]]:
             counter = 0
@@ -691,23 +695,24 @@ def _stipple_segment(win, attrs, a, b, t0, t1, out_win, out_attrs, out_lines, se
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def stipple_lines(win, attrs, lines, src, reset, pattern, factor):
+def stipple_lines(win, attrs, lines, src, reset, pattern, factor, smooth=False):
     """Line stipple (spec 3.4.2) as softpipe's draw stage (draw_pipe_stipple.c) does it:
-    per window-space line of length L = max(|dx|, |dy|) the counter runs over
+    per window-space line of length L = max(|dx|, |dy|) (sqrt(dx^2 + dy^2) for
+    smooth lines) the counter runs over
     ceil(L) pixels, bit ((counter / factor) mod 16) of the pattern says on or
     off, and each run of "on" becomes a line of its own (from i / L to j / L);
     the counter carries on, by ceil(L), from line to line until a reset.  Returns the vertex pool grown by the new end
     points, its attributes and the lines."""
     empty_win = np.empty((0, 4), np.float64)
     empty_attrs = np.empty((0, attrs.shape[1]), np.float32)
-    nseg, nv = _stipple_walk(win, attrs, lines, src, reset, pattern, factor, empty_win,
+    nseg, nv = _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, empty_win,
                              empty_attrs, np.empty((0, 2), np.int64), 0)
     out_win = np.empty((nv, 4), np.float64)
     out_attrs = np.empty((nv, attrs.shape[1]), np.float32)
     out_lines = np.empty((nseg, 2), np.int64)
     if nseg:
-        _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs,
-                      out_lines, 0)
+        _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, out_win,
+                      out_attrs, out_lines, 0)
     win2 = np.empty((win.shape[0] + nv, 4), np.float64)
     win2[:win.shape[0]] = win
     win2[win.shape[0]:] = out_win
@@ -729,7 +734,8 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     if rflags[RF_STIPPLE_FACTOR] > 0:
         reset = _stipple_resets(modes, starts, lines.shape[0])
         win, attrs2, lines2 = stipple_lines(win, attrs2, lines2, src, reset,
-                                            rflags[RF_STIPPLE_PATTERN], rflags[RF_STIPPLE_FACTOR])
+                                            rflags[RF_STIPPLE_PATTERN], rflags[RF_STIPPLE_FACTOR],
+                                            rflags[RF_SMOOTH_LINES] != 0)
     runs = np.zeros((1, 3), np.int64)
     _runs(runs[0], np.int64(RUN_LINES), np.int64(0), lines2.shape[0])
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .layout import AA_WORDS
 from .link import INTERNAL
 
 from .raster import line_setup, point_setup, tri_setup
@@ -83,10 +84,12 @@ def _clip_box(x0, y0, x1, y1, width, height, box, n):
 
 @njit(cache=True, error_model="numpy")
 def setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state, start, pstart,
-                    kinds, states, geoms, infos, boxes, planes):
+                    kinds, states, geoms, infos, boxes, planes, extra=0):
     """Append the triangles with window corners ``P`` (m, 3, 2) and attribute
     vertices ``pv`` (m, 3) to the scene arrays from primitive ``start`` and
     plane word ``pstart``.  Returns (primitives, plane words) written.
+    ``extra`` words are left after each triangle's planes (the antialiasing
+    planes of :func:`setup_smooth_points` and :func:`setup_smooth_lines`).
 
     The barycentric planes (l1, l2) follow texgl's float64 set-up (the
     order of operations below is part of the results); a triangle whose
@@ -94,7 +97,7 @@ def setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state, start,
     a triangle this set-up finds degenerate).
     """
     k = attrs.shape[1]
-    stride = 3 * (k + 2)
+    stride = 3 * (k + 2) + extra
     n = start
     o = pstart
     for i in range(P.shape[0]):
@@ -189,7 +192,11 @@ PP_SPRITE = 8         # 1: points are GL_POINT_SPRITE quads
 PP_LOWER_LEFT = 9     # 1: GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT
 PP_NREPLACE = 10      # how many texture units have COORD_REPLACE, then their columns
 PP_COLUMNS = 11
-N_PP = PP_COLUMNS + 8
+# Antialiasing of this draw's points or lines (GL_POINT_SMOOTH / GL_LINE_SMOOTH):
+# layout.SMOOTH_POINTS or SMOOTH_LINES, else 0; then the line width the way
+# softpipe clamps it for smooth lines.
+PP_SMOOTH = PP_COLUMNS + 8
+N_PP = PP_SMOOTH + 1
 
 
 @njit(cache=True, inline="always")
@@ -309,3 +316,182 @@ def setup_points(points, win, attrs, pp, hs, width, kind_code, state, start, pst
         n += 1
         o += stride
     return n - start, o - pstart
+
+
+# --- antialiased points and lines (softpipe: draw_pipe_aapoint.c, draw_pipe_aaline.c) ----
+#
+# Each becomes a quad of two triangles followed by AA_WORDS words: two planes
+# of value x 1/w, like the attribute planes (Mesa 22's NIR lowering adds the
+# coordinates as a perspective-interpolated varying), and three constants.  The
+# tile kernel turns them into a coverage that multiplies the fragment's alpha
+# (kernels/tile.py _smooth_coverage).
+
+@njit(cache=True, inline="always")
+def _aa_words(planes, o, s0, s1, s2, t0, t1, t2, k0, k1, k2):
+    planes[o] = s0
+    planes[o + 1] = s1
+    planes[o + 2] = s2
+    planes[o + 3] = t0
+    planes[o + 4] = t1
+    planes[o + 5] = t2
+    planes[o + 6] = k0
+    planes[o + 7] = k1
+    planes[o + 8] = k2
+
+
+@njit(cache=True, inline="always")
+def _aa_plane(T, q0, q1, q2, f0, f1, f2, planes, o):
+    """The plane of (value x 1/w) over triangle T (3, 2) with corner values
+    f0..f2 and corner 1/w q0..q2, as _planes makes an attribute's."""
+    x0 = T[0, 0]
+    y0 = T[0, 1]
+    e1x = T[1, 0] - x0
+    e1y = T[1, 1] - y0
+    e2x = T[2, 0] - x0
+    e2y = T[2, 1] - y0
+    inv = 1.0 / (e1x * e2y - e2x * e1y)
+    c01 = e2y * inv
+    c02 = -e2x * inv
+    c11 = -e1y * inv
+    c12 = e1x * inv
+    c00 = -(c01 * x0 + c02 * y0)
+    c10 = -(c11 * x0 + c12 * y0)
+    g0 = q0 * f0
+    d1 = q1 * f1 - g0
+    d2 = q2 * f2 - g0
+    planes[o] = d1 * c00 + d2 * c10 + g0
+    planes[o + 1] = d1 * c01 + d2 * c11
+    planes[o + 2] = d1 * c02 + d2 * c12
+
+
+@njit(cache=True, error_model="numpy")
+def setup_smooth_points(points, win, attrs, flat, pp, hs, width, kind_code, state, start,
+                        pstart, kinds, states, geoms, infos, boxes, planes):
+    """Append GL_POINT_SMOOTH points as draw's aapoint stage makes them: a square
+    of half-size r about the point (r = 1 for a size of at most 2, else half the
+    size; half the attenuated size when the size is per vertex) as two
+    triangles, with (s, t) = (x - x0, y - y0) / r and k = (1 - 1/r)^2 (float32)
+    in the AA planes.  Returns (primitives, plane words) written."""
+    k = attrs.shape[1]
+    stride = 3 * (k + 2) + AA_WORDS
+    n = 0
+    w = 0
+    P = np.empty((2, 3, 2), np.float64)
+    pv = np.empty((2, 3), np.int32)
+    per_vertex = pp[PP_DIST_COL] >= 0
+    for i in range(points.shape[0]):
+        v = points[i]
+        if per_vertex:
+            r = np.float32(0.5) * point_size(pp, attrs, v)
+        elif pp[PP_SIZE] <= 2.0:
+            r = np.float32(1.0)
+        else:
+            r = np.float32(0.5) * np.float32(pp[PP_SIZE])
+        kk = np.float32(1.0) / r
+        kk = np.float32(1.0) - np.float32(2.0) * kk + kk * kk
+        xc = win[v, 0]
+        yc = win[v, 1]
+        rr = np.float64(r)
+        x0, x1, y0, y1 = xc - rr, xc + rr, yc - rr, yc + rr
+        P[0, 0, 0], P[0, 0, 1] = x0, y1
+        P[0, 1, 0], P[0, 1, 1] = x1, y1
+        P[0, 2, 0], P[0, 2, 1] = x1, y0
+        P[1, 0, 0], P[1, 0, 1] = x0, y1
+        P[1, 1, 0], P[1, 1, 1] = x1, y0
+        P[1, 2, 0], P[1, 2, 1] = x0, y0
+        for t in range(2):
+            for j in range(3):
+                pv[t, j] = v
+        a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state,
+                               start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                               planes, AA_WORDS)
+        q = win[v, 3] / rr
+        for t in range(a):
+            o = infos[start + n + t, 0] + 3 * (k + 2)
+            _aa_words(planes, o, -xc * q, q, 0.0, -yc * q, 0.0, q, np.float64(kk), 0.0, 0.0)
+        n += a
+        w += b
+    return n, w
+
+
+@njit(cache=True, error_model="numpy")
+def setup_smooth_lines(lines, win, attrs, flat, line_width, hs, width, kind_code, state, start,
+                       pstart, kinds, states, geoms, infos, boxes, planes):
+    """Append GL_LINE_SMOOTH lines as draw's aaline stage makes them: a rectangle
+    half a pixel longer at each end and ``half_width`` to each side (1 for a
+    width of at most 1, else half the width plus 0.5), as two triangles whose
+    attributes run between the end points.  The AA planes hold the signed
+    distances across (s) and along (u) from the midpoint, then half_width and
+    half_length = |d| / 2 + 0.5 (float32, as Mesa).  A line of length 0 draws
+    nothing (Mesa's direction is then NaN).  Returns (primitives, plane words)
+    written."""
+    k = attrs.shape[1]
+    n = 0
+    w = 0
+    P = np.empty((2, 3, 2), np.float64)
+    pv = np.empty((2, 3), np.int32)
+    if line_width <= 1.0:
+        hw = np.float32(1.0)
+    else:
+        hw = np.float32(0.5) * np.float32(line_width) + np.float32(0.5)
+    for i in range(lines.shape[0]):
+        a = lines[i, 0]
+        e = lines[i, 1]
+        ax = np.float32(win[a, 0])
+        ay = np.float32(win[a, 1])
+        dx = np.float32(win[e, 0]) - ax
+        dy = np.float32(win[e, 1]) - ay
+        length = np.sqrt(dx * dx + dy * dy)
+        if not (length > 0.0 and np.isfinite(length)):
+            continue
+        ca = dx / length
+        sa = dy / length
+        hl = np.float32(0.5) * length + np.float32(0.5)
+        # Corners: end point -/+ 0.5 along d, +/- half_width across (-sa, ca).
+        lx = np.float64(np.float32(0.5) * ca)
+        ly = np.float64(np.float32(0.5) * sa)
+        wx = np.float64(-hw * sa)
+        wy = np.float64(hw * ca)
+        x0, y0 = win[a, 0], win[a, 1]
+        x1, y1 = win[e, 0], win[e, 1]
+        # v0, v1 at the first end, v2, v3 at the second (v0, v2 on the +(-sa, ca)
+        # side).  The diagonal is v0-v3: it matters, the AA coordinates being
+        # interpolated with 1/w (Mesa's y-down v1-v2 diagonal, seen y-up; measured
+        # on softpipe in perspective).  Listed from a first-end corner so flat
+        # columns take the first vertex, as setup_lines does.
+        v0x, v0y = x0 - lx + wx, y0 - ly + wy
+        v1x, v1y = x0 - lx - wx, y0 - ly - wy
+        v2x, v2y = x1 + lx + wx, y1 + ly + wy
+        v3x, v3y = x1 + lx - wx, y1 + ly - wy
+        P[0, 0, 0], P[0, 0, 1] = v0x, v0y
+        P[0, 1, 0], P[0, 1, 1] = v3x, v3y
+        P[0, 2, 0], P[0, 2, 1] = v1x, v1y
+        P[1, 0, 0], P[1, 0, 1] = v0x, v0y
+        P[1, 1, 0], P[1, 1, 1] = v3x, v3y
+        P[1, 2, 0], P[1, 2, 1] = v2x, v2y
+        pv[0, 0], pv[0, 1], pv[0, 2] = a, e, a
+        pv[1, 0], pv[1, 1], pv[1, 2] = a, e, e
+        # The corners' (s, u): (-hw, -hl) at v0, (hw, -hl) at v1, (-hw, hl) at v2,
+        # (hw, hl) at v3, interpolated with the end points' 1/w.  One triangle at a
+        # time: either may be dropped (off the window, degenerate).
+        fhw = np.float64(hw)
+        fhl = np.float64(hl)
+        for t in range(2):
+            got, words = setup_triangles(P[t:t + 1], pv[t:t + 1], win, attrs, flat, hs, width,
+                                         kind_code, state, start + n, pstart + w, kinds,
+                                         states, geoms, infos, boxes, planes, AA_WORDS)
+            if got == 0:
+                continue
+            o = infos[start + n, 0] + 3 * (k + 2)
+            if t == 0:        # (v0, v3, v1)
+                _aa_plane(P[0], win[a, 3], win[e, 3], win[a, 3], -fhw, fhw, fhw, planes, o)
+                _aa_plane(P[0], win[a, 3], win[e, 3], win[a, 3], -fhl, fhl, -fhl, planes, o + 3)
+            else:             # (v0, v3, v2)
+                _aa_plane(P[1], win[a, 3], win[e, 3], win[e, 3], -fhw, fhw, -fhw, planes, o)
+                _aa_plane(P[1], win[a, 3], win[e, 3], win[e, 3], -fhl, fhl, fhl, planes, o + 3)
+            planes[o + 6] = fhw
+            planes[o + 7] = fhl
+            planes[o + 8] = 0.0
+            n += got
+            w += words
+    return n, w

@@ -54,7 +54,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_FOG_ON, S_K, S_NUNITS, S_SRC_ALPHA, S_SRC_RGB, S_STENCIL_FAIL,
                      S_STENCIL_FUNC, S_STENCIL_ON, S_STENCIL_REF, S_STENCIL_VMASK,
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
-                     S_Y0, S_Y1, S_QUERY, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
+                     S_Y0, S_Y1, S_QUERY, S_SMOOTH, SMOOTH_POINTS, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_PROCEDURAL, U_DEPTH, U_COMPARE, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
@@ -561,6 +561,37 @@ def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
+def _smooth_coverage(mode, k, planes, po, m, fxy, inv, alpha, alive):
+    """Antialiasing as softpipe's AA stages append it to the fragment shader
+    (draw_pipe_aapoint.c, draw_pipe_aaline.c), in float32: the coverage
+    multiplies the alpha after fog, before the alpha test.
+
+    The AA planes follow the k + 2 attribute planes (kernels/setup.py).  A
+    point's fragment with d = s^2 + t^2 > 1 is killed and the others keep
+    their alpha: Mesa 22.3's softpipe and llvmpipe both draw smooth points so
+    (round, hard-edged), though draw_pipe_aapoint.c's shader would fade them
+    from d = k to 1.  A line's coverage is sat(hw - |s|) * min(sat(hl - |u|),
+    2 hl - 1)."""
+    for i in range(m):
+        o = po[i] + 3 * (k + 2)
+        x = fxy[0, i]
+        y = fxy[1, i]
+        s = np.float32((planes[o] + planes[o + 1] * x + planes[o + 2] * y) * inv[i])
+        t = np.float32((planes[o + 3] + planes[o + 4] * x + planes[o + 5] * y) * inv[i])
+        if mode == SMOOTH_POINTS:
+            if s * s + t * t > _F1:
+                alive[i] = 0
+            continue
+        else:
+            hw = np.float32(planes[o + 6])
+            hl = np.float32(planes[o + 7])
+            across = min(max(hw - abs(s), _F0), _F1)
+            along = min(max(hl - abs(t), _F0), _F1)
+            cov = across * min(along, hl * np.float32(2.0) - _F1)
+        alpha[i] = alpha[i] * cov
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _centres(m, pos, fxy):
     """Pixel centres (x + 1/2, y + 1/2) as float64, where the planes are evaluated."""
     for i in range(m):
@@ -830,6 +861,8 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                 col[c, i] = v
     if fog_on:
         _fog(si[S_FOG_MODE], sfl, m, extra[4], col)
+    if si[S_SMOOTH] != 0:
+        _smooth_coverage(si[S_SMOOTH], si[S_K], planes, po, m, fxy, inv, col[3], alive)
     # Alpha test (spec 4.1.4), the tests that could not run early, then the write.
     if si[S_ALPHA_ON] != 0:
         _alpha_test(si, sfl, m, col, alive)
