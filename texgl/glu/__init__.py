@@ -1,4 +1,5 @@
-"""GLU (the OpenGL Utility Library) on texgl: matrix helpers and projection.
+"""GLU (the OpenGL Utility Library) on texgl: matrix helpers, projection, quadrics,
+mipmaps and the polygon tessellator.
 
 Conventions follow SGI's GLU sources (libutil/project.c), which Mesa's
 libGLU uses.
@@ -21,6 +22,9 @@ __all__ += ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps",
             "gluBuild2DMipmapLevels", "gluScaleImage"]
 from .mipmap3d import gluBuild3DMipmapLevels, gluBuild3DMipmaps  # noqa: E402
 __all__ += ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
+from .tess import tessellator as _tessellator  # noqa: E402  (libtess)
+from .tess.tessellator import *  # noqa: E402,F401,F403
+__all__ += _tessellator.__all__
 
 
 def _install_guards() -> None:
@@ -30,12 +34,13 @@ def _install_guards() -> None:
 
     from ..gl._guard import install
     from . import errors, matrix, mipmap, mipmap3d, project, quadric
-    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
+    from .tess import tessellator
+    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator):
         install(mod, prefixes=("glu",))
     this = sys.modules[__name__]
     for name in __all__:
         if name.startswith("glu"):
-            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
+            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator):
                 if name in vars(mod):
                     setattr(this, name, getattr(mod, name))
                     break
