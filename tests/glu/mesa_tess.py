@@ -53,6 +53,13 @@ def _random_polygon(seed, n, scale=10.0):
     return [tuple(p) for p in np.round(rng.uniform(-scale, scale, (n, 3)) * [1, 1, 0], 3)]
 
 
+def _grid_polygon(seed, n, size=4):
+    """Vertices on a small integer grid: coincident vertices, vertices on edges,
+    overlapping collinear edges -- the sweep's degenerate cases."""
+    rng = np.random.default_rng(1000 + seed)
+    return [(float(x), float(y), 0.0) for x, y in rng.integers(0, size + 1, (n, 2))]
+
+
 def _prop(name, value):
     return ("prop", name, value)
 
@@ -168,6 +175,13 @@ CASES = [
     ("grid_merges", {"plain"}, [_prop("GLU_TESS_WINDING_RULE", "GLU_TESS_WINDING_NONZERO")]
      + _poly(*[[(x, y, 0), (x + 1, y, 0), (x + 1, y + 1, 0), (x, y + 1, 0)]
                for x in range(3) for y in range(2)])),
+    *[(f"grid_{seed}_{rule[17:].lower()}{'_edge' if seed % 4 == 3 else ''}"
+       f"{'_boundary' if seed % 5 == 4 else ''}",
+       {"plain", "edge"} if seed % 4 == 3 else {"plain"},
+       [_prop("GLU_TESS_WINDING_RULE", rule)]
+       + ([_prop("GLU_TESS_BOUNDARY_ONLY", 1)] if seed % 5 == 4 else [])
+       + _poly(*[_grid_polygon(seed * 7 + k, 5 + (seed * 3 + k) % 9) for k in range(1 + seed % 3)]))
+      for seed, rule in enumerate(_RULES * 6)],
     # Errors and properties.
     ("error_missing_begin_polygon", {"plain"}, [("vertex", [0.0, 0.0, 0.0], 0)]
      + [("vertex", list(map(float, p)), i + 1) for i, p in enumerate(QUAD[1:])] + [("end_polygon",)]),
