@@ -125,7 +125,7 @@ def test_ctypes_type_names_are_pyopengls():
 def test_unimplemented_functions_raise_not_implemented_error_naming_them():
     missing = [n for module in ("GL", "GLU", "GLUT")
                for n, st in _surface.status(module).items() if st == "missing"]
-    assert "gluNewTess" in missing and "gluNewNurbsRenderer" in missing
+    assert "gluNewTess" not in missing and "gluNewNurbsRenderer" in missing
     for module, name in [(m, n) for m in ("GL", "GLU", "GLUT")
                          for n, st in _surface.status(m).items() if st == "missing"]:
         fn = getattr({"GL": GL, "GLU": GLU, "GLUT": GLUT}[module], name)

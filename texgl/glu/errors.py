@@ -19,6 +19,13 @@ _GLU_STRINGS = {
     GLU_OUT_OF_MEMORY: "out of memory",
     GLU_INCOMPATIBLE_GL_VERSION: "incompatible gl version",
     GLU_INVALID_OPERATION: "invalid operation",
+    # The tessellator's errors (GLU_TESS_ERROR1 .. 6), worded as libGLU's error.c.
+    100151: "gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    100152: "gluTessBeginContour() must precede a gluTessEndContour()",
+    100153: "gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    100154: "gluTessEndContour() must follow a gluTessBeginContour()",
+    100155: "a coordinate is too large",
+    100156: "need combine callback",
 }
 
 
