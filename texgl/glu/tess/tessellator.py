@@ -314,7 +314,10 @@ def _tess(op: str, tess) -> GLUtesselator:
 def _location(op: str, location):
     """The three float64 coordinates of a vertex (list, tuple, array, ctypes array)."""
     try:
-        arr = np.asarray(location, dtype=np.float64)
+        arr = np.asarray(location)
+        if arr.dtype.kind not in "biuf":
+            raise TypeError
+        arr = arr.astype(np.float64)
     except (TypeError, ValueError):
         raise ArgumentTypeError(op, "location", location,
                                 "3 numbers (a list, tuple or array of GLdouble)") from None
@@ -494,8 +497,10 @@ def gluTessProperty(tess, which, data):
 def gluGetTessProperty(tess, which, data=None):
     """The value of a property as a float (0.0 and GLU_INVALID_ENUM for an unknown one).
 
-    With ``data`` (a ctypes GLdouble or a 1-element array) the value is also
-    written there and None is returned, as PyOpenGL does.
+    With ``data`` (an array or list of at least one element, a ctypes array, or
+    ``ctypes.byref(GLdouble())``) the value is also written there and None is
+    returned, as PyOpenGL does.  (A bare ctypes scalar arrives as its value,
+    texgl unwrapping ctypes scalars at the API boundary, and is refused.)
     """
     _tess("gluGetTessProperty", tess)
     w = V.integer("gluGetTessProperty", "which", which, "a GLU_TESS_* property enum")
@@ -510,13 +515,13 @@ def gluGetTessProperty(tess, which, data=None):
         tess._error(GLU_INVALID_ENUM)
     if data is None:
         return value
-    if hasattr(data, "value"):
-        data.value = value
-    elif isinstance(data, np.ndarray) and data.size >= 1 and data.flags.writeable:
-        data.reshape(-1)[0] = value
-    else:
+    from ..._surface import write_output
+    try:
+        write_output("gluGetTessProperty", data, [value])
+    except (TypeError, ValueError):
         raise ArgumentTypeError("gluGetTessProperty", "data", data,
-                                "None, a ctypes GLdouble or a writable array of 1 double")
+                                "None, an array or list of 1 double, a ctypes array or "
+                                "ctypes.byref(GLdouble())") from None
     return None
 
 
