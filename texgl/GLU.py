@@ -1,8 +1,10 @@
 """PyOpenGL-compatible ``GLU`` module: ``from texgl.GLU import *``.
 
-Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`); the GLU
-entry points texgl does not implement (the tessellator, NURBS) raise
-NotImplementedError naming themselves.
+Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`): matrices
+and projection, quadrics, mipmaps and the polygon tessellator
+(:mod:`texgl.glu.tess`, callback for callback as libGLU); the GLU entry
+points texgl does not implement (NURBS) raise NotImplementedError naming
+themselves.
 """
 
 from .errors import GLUError, GLError  # noqa: F401

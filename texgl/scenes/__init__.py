@@ -23,7 +23,7 @@ SCENE_MODULES = ("wrap_filter", "texenv", "blending", "depth", "primitives",
                  "teximage", "lightmap", "lighting", "texgen", "cubemaps",
                  "quadrics", "evaluators", "glut_shapes", "mipmaps",
                  "envmap_figures", "display_lists", "lit_objects", "pixel_rects",
-                 "glut_fonts", "bump")
+                 "glut_fonts", "bump", "tessellation")
 
 for _m in SCENE_MODULES:
     importlib.import_module(f"{__name__}.{_m}")
