@@ -341,31 +341,3 @@ class Mesh:
         if not joining_loops:
             _make_face(Face(), e_new, e_org.lface)
         return e_new
-
-    def zap_face(self, f_zap: Face) -> None:
-        """Remove a face; its edges whose other side is also gone are deleted."""
-        e_start = f_zap.an_edge
-        e_next = e_start.lnext
-        while True:
-            e = e_next
-            e_next = e.lnext
-            e.lface = None
-            if e.rface is None:
-                if e.onext is e:
-                    _kill_vertex(e.org, None)
-                else:
-                    e.org.an_edge = e.onext
-                    _splice(e, e.oprev)
-                e_sym = e.sym
-                if e_sym.onext is e_sym:
-                    _kill_vertex(e_sym.org, None)
-                else:
-                    e_sym.org.an_edge = e_sym.onext
-                    _splice(e_sym, e_sym.oprev)
-                _kill_edge(e)
-            if e is e_start:
-                break
-        f_prev = f_zap.prev
-        f_next = f_zap.next
-        f_next.prev = f_prev
-        f_prev.next = f_next

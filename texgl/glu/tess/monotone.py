@@ -13,7 +13,7 @@ from __future__ import annotations
 from .geometry import edge_goes_left, edge_goes_right, edge_sign, vert_leq
 from .mesh import Mesh
 
-__all__ = ["tessellate_interior", "set_winding_number", "discard_exterior"]
+__all__ = ["tessellate_interior", "set_winding_number"]
 
 
 def _tessellate_mono_region(face) -> None:
@@ -51,16 +51,6 @@ def tessellate_interior(mesh) -> None:
         f_next = f.next
         if f.inside:
             _tessellate_mono_region(f)
-        f = f_next
-
-
-def discard_exterior(mesh) -> None:
-    f_head = mesh.f_head
-    f = f_head.next
-    while f is not f_head:
-        f_next = f.next
-        if not f.inside:
-            mesh.zap_face(f)
         f = f_next
 
 

@@ -393,7 +393,14 @@ def gluDeleteTess(tess):
 
 
 def gluTessBeginPolygon(tess, data=None):
-    """Start a polygon; ``data`` is passed to the *_DATA callbacks."""
+    """Start a polygon (libGLU: GLU_TESS_MISSING_END_* first if one is open).
+
+    Parameters
+    ----------
+    tess : GLUtesselator
+    data : object, optional
+        Handed to the *_DATA callbacks until gluTessEndPolygon.
+    """
     _begin_polygon(_tess("gluTessBeginPolygon", tess), data)
 
 
@@ -402,7 +409,26 @@ def gluTessBeginContour(tess):
 
 
 def gluTessVertex(tess, location, data=None):
-    """Add a vertex at ``location`` (3 doubles) whose callbacks receive ``data``."""
+    """Add a vertex to the current contour.
+
+    Parameters
+    ----------
+    tess : GLUtesselator
+    location : sequence of 3 numbers
+        A list, tuple, NumPy or ctypes array of x, y, z (clamped to
+        +-GLU_TESS_MAX_COORD with GLU_TESS_COORD_TOO_LARGE).
+    data : object, optional
+        What the vertex callback receives for this vertex (the combine
+        callback sees it too).  Demos pass the coordinates themselves and use
+        glVertex3dv as the callback.
+
+    Raises
+    ------
+    ArgumentTypeError
+        ``location`` is not numbers.
+    ArgumentValueError
+        ``location`` does not hold exactly 3 values (PyOpenGL's ValueError).
+    """
     _tess("gluTessVertex", tess)
     coords = _location("gluTessVertex", location)
     tess._require(_IN_CONTOUR)
@@ -438,7 +464,31 @@ def gluTessEndPolygon(tess):
 
 
 def gluTessCallback(tess, which, function):
-    """Set (or with None, clear) a callback; see the module docstring for its arguments."""
+    """Set, or with None clear, a tessellator callback.
+
+    Parameters
+    ----------
+    tess : GLUtesselator
+    which : int
+        GLU_TESS_BEGIN, _VERTEX, _END, _EDGE_FLAG, _COMBINE, _ERROR, their
+        _DATA forms, or the legacy GLU_BEGIN, GLU_VERTEX, GLU_END,
+        GLU_EDGE_FLAG, GLU_ERROR (the same numbers).
+    function : callable or None
+        Called with the arguments listed in the module docstring.  Setting
+        an edge-flag callback makes every triangle a separate GL_TRIANGLES one.
+
+    Returns
+    -------
+    callable or None
+        ``function`` (PyOpenGL returns its ctypes wrapper).
+
+    Raises
+    ------
+    ArgumentValueError
+        ``which`` is not a callback type (PyOpenGL raises ValueError).
+    ArgumentTypeError
+        ``function`` is not callable.
+    """
     _tess("gluTessCallback", tess)
     w = V.integer("gluTessCallback", "which", which, "a GLU_TESS_* callback enum")
     if w not in _CALLBACKS:
@@ -470,7 +520,20 @@ def _double(op, name, v):
 
 
 def gluTessProperty(tess, which, data):
-    """Set GLU_TESS_WINDING_RULE, GLU_TESS_BOUNDARY_ONLY or GLU_TESS_TOLERANCE."""
+    """Set a tessellator property, reporting bad ones as libGLU does.
+
+    Parameters
+    ----------
+    tess : GLUtesselator
+    which : int
+        GLU_TESS_WINDING_RULE (GLU_TESS_WINDING_ODD, _NONZERO, _POSITIVE,
+        _NEGATIVE or _ABS_GEQ_TWO), GLU_TESS_BOUNDARY_ONLY (non-zero: output
+        GL_LINE_LOOPs of the boundary) or GLU_TESS_TOLERANCE (0..1, unused).
+        Anything else: GLU_INVALID_ENUM through the error callback.
+    data : float
+        The value.  A tolerance outside [0, 1] or a non-integral winding
+        rule: GLU_INVALID_VALUE, nothing changed.
+    """
     _tess("gluTessProperty", tess)
     w = V.integer("gluTessProperty", "which", which, "a GLU_TESS_* property enum")
     value = _double("gluTessProperty", "data", data)
