@@ -12,7 +12,7 @@ from .constants import CONSTANTS, GLenum
 _AREAS = ["matrix", "vertex", "arrays", "enable", "raster", "fragment", "clip_plane",
           "query", "texture", "texenv", "texgen", "pixels", "light",
           "evaluator", "rasterpos", "buffers", "lists", "attrib", "procedural", "accum", "selection", "pixel_maps",
-          "index_mode", "queries"]
+          "index_mode", "queries", "compressed"]
 
 
 def entry_points() -> dict:

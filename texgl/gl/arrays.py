@@ -152,6 +152,11 @@ def glIndexPointer(type, stride, pointer):
     _pointer("glIndexPointer", "index", 1, type, stride, pointer)
 
 
+def glIndexPointerEXT(type, stride, count, pointer):
+    """EXT_vertex_array's form of glIndexPointer (``count`` is not used, as in Mesa)."""
+    _pointer("glIndexPointerEXT", "index", 1, type, stride, pointer)
+
+
 def _address(pointer) -> int | None:
     """The address of a client pointer argument, as PyOpenGL's glGetPointerv gives it."""
     if pointer is None:

@@ -52,7 +52,14 @@ POINT_SPRITE_VALUES = {"GL_POINT_SPRITE": 0x8861, "GL_COORD_REPLACE": 0x8862,
                        "GL_POINT_SPRITE_COORD_ORIGIN": 0x8CA0, "GL_LOWER_LEFT": 0x8CA1,
                        "GL_UPPER_LEFT": 0x8CA2}
 
+#: EXT_texture_compression_s3tc's formats (PyOpenGL's values; texgl/gl/compressed.py).
+S3TC_VALUES = {"GL_COMPRESSED_RGB_S3TC_DXT1_EXT": 0x83F0,
+               "GL_COMPRESSED_RGBA_S3TC_DXT1_EXT": 0x83F1,
+               "GL_COMPRESSED_RGBA_S3TC_DXT3_EXT": 0x83F2,
+               "GL_COMPRESSED_RGBA_S3TC_DXT5_EXT": 0x83F3}
+
 CONSTANTS = {name: GLenum(name, value)
-             for name, value in {**VALUES, **POINT_SPRITE_VALUES, **TEXGL_VALUES}.items()}
+             for name, value in {**VALUES, **POINT_SPRITE_VALUES, **S3TC_VALUES,
+                                 **TEXGL_VALUES}.items()}
 globals().update(CONSTANTS)
 __all__ = sorted(CONSTANTS)

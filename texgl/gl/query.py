@@ -25,6 +25,7 @@ EXTENSIONS = " ".join(sorted({
     "GL_EXT_texture_filter_anisotropic", "GL_SGIS_generate_mipmap", "GL_EXT_texture3D",
     "GL_ARB_texture_cube_map", "GL_EXT_texture_cube_map", "GL_ARB_texture_env_crossbar",
     "GL_EXT_separate_specular_color", "GL_EXT_secondary_color", "GL_EXT_fog_coord",
+    "GL_ARB_texture_compression", "GL_EXT_texture_compression_s3tc", "GL_ARB_occlusion_query",
     # Buffer objects (spec 2.9), glMapBuffer included.
     "GL_ARB_vertex_buffer_object",
     # texgl's own (docs/procedural_and_bump.md): procedural textures and per-pixel lighting.

@@ -318,6 +318,14 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     return store_texels(rgba, texfmt)
 
 
+def _warn_not_compressed(op: str) -> None:
+    import warnings
+    warnings.warn(f"{op}: texgl stores an image given uncompressed with an S3TC internal "
+                  "format uncompressed (Mesa encodes it, losing detail texgl keeps); "
+                  "glCompressedTexImage2D takes S3TC blocks as they are", RuntimeWarning,
+                  stacklevel=4)
+
+
 def _strip_border(texels: np.ndarray, border: int, dims: int) -> np.ndarray:
     """Drop border texels like Mesa's StripTextureBorder (REFERENCE.md)."""
     if not border:
@@ -395,6 +403,8 @@ def _tex_image(op, args, dims, targets, target, level, internalformat, w, h, d, 
         return C.invalid_value(op, *args, hint="internal format not accepted")
     if not _format_compatible(op, args, fmt, texfmt):
         return
+    if "S3TC" in texfmt.name and not proxy:
+        _warn_not_compressed(op)
     if int(format) != ABGR:
         texfmt = choose_matching(texfmt, fmt.name, ptype.name)
     ts = st.texture
@@ -501,6 +511,9 @@ def _tex_sub_image(op, args, dims, targets, target, level, offsets, sizes, forma
         return
     if not _format_compatible(op, args, fmt, img.fmt):
         return
+    if img.compressed is not None:
+        return C.invalid_operation(op, *args, hint="texgl does not encode S3TC: replace blocks "
+                                   "of a compressed image with glCompressedTexSubImage2D")
     w, h, d = sizes
     data = _client_data(op, args, st, pixels, fmt, ptype, w, h, d)
     if data is False:
@@ -998,7 +1011,8 @@ _LEVEL_PNAMES = {int(K.GL_TEXTURE_WIDTH), int(K.GL_TEXTURE_HEIGHT), int(K.GL_TEX
 
 def _level_value(img: TextureImage | None, p: int):
     if p == int(K.GL_TEXTURE_COMPRESSED_IMAGE_SIZE):
-        return None
+        # INVALID_OPERATION (None) for an image that is not compressed (spec 6.1.3).
+        return None if img is None or img.compressed is None else int(img.compressed.size)
     if img is None:
         # Mesa: an undefined image reports zeros and internal format GL_RGBA.
         return int(K.GL_RGBA) if p == int(K.GL_TEXTURE_INTERNAL_FORMAT) else 0
@@ -1011,7 +1025,7 @@ def _level_value(img: TextureImage | None, p: int):
         int(K.GL_TEXTURE_BLUE_SIZE): f.blue, int(K.GL_TEXTURE_ALPHA_SIZE): f.alpha,
         int(K.GL_TEXTURE_LUMINANCE_SIZE): f.luminance,
         int(K.GL_TEXTURE_INTENSITY_SIZE): f.intensity, int(K.GL_TEXTURE_DEPTH_SIZE): f.depth,
-        int(K.GL_TEXTURE_COMPRESSED): 0,
+        int(K.GL_TEXTURE_COMPRESSED): int(img.compressed is not None),
     }[p]
 
 

@@ -138,6 +138,10 @@ _LIST = [
     _f("COMPRESSED_LUMINANCE_ALPHA", _LA, luminance=8, alpha=8),
     _f("COMPRESSED_INTENSITY", _I, intensity=8),
     _rgb("COMPRESSED_RGB", 8), _rgba("COMPRESSED_RGBA", 8, 8),
+    # S3TC: images given compressed are decoded to these (texture_compression.py);
+    # glTexImage with one of them stores the image uncompressed (and warns).
+    _rgb("COMPRESSED_RGB_S3TC_DXT1_EXT", 8), _rgba("COMPRESSED_RGBA_S3TC_DXT1_EXT", 8, 8),
+    _rgba("COMPRESSED_RGBA_S3TC_DXT3_EXT", 8, 8), _rgba("COMPRESSED_RGBA_S3TC_DXT5_EXT", 8, 8),
     _f("DEPTH_COMPONENT", _D, depth=24), _f("DEPTH_COMPONENT16", _D, depth=16),
     _f("DEPTH_COMPONENT24", _D, depth=24), _f("DEPTH_COMPONENT32", _D, depth=32),
 ]

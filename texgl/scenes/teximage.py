@@ -379,3 +379,63 @@ def shadow_map_two_pass(GL, GLU):
     GL.glMatrixMode(GL.GL_TEXTURE)
     GL.glLoadIdentity()
     GL.glMatrixMode(GL.GL_MODELVIEW)
+
+
+# EXT_texture_compression_s3tc's formats (in PyOpenGL's OpenGL.GL.EXT namespace only).
+DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+
+
+def _s3tc_blocks(rng, n, block_bytes, ordered=None):
+    """n random S3TC blocks; ``ordered`` forces c0 > c1 (True) or c0 <= c1 (False)."""
+    blocks = rng.integers(0, 256, size=(n, block_bytes), dtype=np.uint8)
+    if ordered is not None:
+        c = blocks[:, block_bytes - 8:]
+        c0 = c[:, 0].astype(int) | (c[:, 1].astype(int) << 8)
+        c1 = c[:, 2].astype(int) | (c[:, 3].astype(int) << 8)
+        swap = (c0 <= c1) if ordered else (c0 > c1)
+        c[swap, 0:2], c[swap, 2:4] = c[swap, 2:4].copy(), c[swap, 0:2].copy()
+    return blocks
+
+
+@scene(96, 64, tags=("texture", "compressed", "s3tc", "subimage", "blend"))
+def compressed_s3tc_textures(GL, GLU):
+    """S3TC textures through glCompressedTexImage2D: DXT1 (both colour modes, RGB and punch-through RGBA), DXT3 and DXT5 blocks, a mipmap level, a block replaced by glCompressedTexSubImage2D, sampled NEAREST and LINEAR and blended."""
+    ortho(GL, 96, 64)
+    GL.glClearColor(0.2, 0.25, 0.3, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    rng = np.random.default_rng(7)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    cases = [
+        (DXT1_RGB, 8, True), (DXT1_RGB, 8, False), (DXT1_RGBA, 8, False), (DXT3, 16, None),
+        (DXT5, 16, None), (DXT5, 16, True),
+    ]
+    for i, (fmt, nbytes, ordered) in enumerate(cases):
+        GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+        blocks = _s3tc_blocks(rng, 16, nbytes, ordered)           # 16 x 16 texels
+        GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, 16, 16, 0, blocks)
+        nearest = i % 2 == 0
+        filt = GL.GL_NEAREST if nearest else GL.GL_LINEAR
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, filt)
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, filt)
+        x0, y0 = 2 + 31 * (i % 3), 34 - 32 * (i // 3)
+        tex_quad(GL, x0 + 0.3, y0 + 0.2, x0 + 28.3, y0 + 28.2)
+    # A mipmapped DXT5 texture (levels 16, 8, 4, 2, 1) with one block replaced, minified.
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    size = 16
+    for level in range(5):
+        nb = max(size // 4, 1) ** 2
+        blocks = _s3tc_blocks(rng, nb, 16)
+        GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, level, DXT5,
+                                  size, size, 0, blocks)
+        size //= 2
+    one = _s3tc_blocks(rng, 1, 16)
+    GL.glCompressedTexSubImage2D(GL.GL_TEXTURE_2D, 0, 4, 8, 4, 4,
+                                 DXT5, one)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST_MIPMAP_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    tex_quad(GL, 88.3, 2.2, 94.3, 8.2)
+    tex_quad(GL, 88.3, 12.2, 94.3 + 1.5, 30.2)
+    GL.glDisable(GL.GL_TEXTURE_2D)

@@ -56,17 +56,24 @@ class TextureImage:
         The stored format.
     texels : ndarray of float32, shape (depth, height, width, 4)
         Expanded, quantised RGBA (see texgl.pipeline.texture_format).
+    compressed : ndarray of uint8 or None
+        The blocks of a compressed image (texgl.pipeline.texture_compression).
     """
 
-    __slots__ = ("width", "height", "depth", "border", "internal_format", "fmt", "texels")
+    __slots__ = ("width", "height", "depth", "border", "internal_format", "fmt", "texels",
+                 "compressed")
 
-    def __init__(self, texels: np.ndarray, fmt: TexFormat, internal_format: int, border: int = 0):
+    def __init__(self, texels: np.ndarray, fmt: TexFormat, internal_format: int, border: int = 0,
+                 compressed: np.ndarray | None = None):
         d, h, w = texels.shape[:3]
         self.width, self.height, self.depth = int(w), int(h), int(d)
         self.border = int(border)
         self.internal_format = int(internal_format)
         self.fmt = fmt
         self.texels = texels
+        # The S3TC blocks of an image given compressed (glCompressedTexImage*),
+        # for glGetCompressedTexImage; the texels are their decoding.
+        self.compressed = compressed
 
     @property
     def base(self) -> BaseFormat:
