@@ -56,9 +56,11 @@ def pixel_bytes(data, dtype) -> np.ndarray | None:
         return np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
     if isinstance(data, (list, tuple, int, float, np.generic)):
         try:
-            arr = np.array(data, dtype=dtype)
+            with np.errstate(invalid="ignore"):    # NaN / inf into an integer type, as C casts
+                arr = np.array(data, dtype=dtype)
         except (OverflowError, ValueError):
-            arr = np.array(data).astype(dtype)
+            with np.errstate(invalid="ignore"):
+                arr = np.array(data).astype(dtype)
         return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
     try:
         mv = memoryview(data)

@@ -58,10 +58,13 @@ def _decode_pointer(data, dtype, size, stride):
         if arr.dtype == object:
             raise TypeError("vertex array data must be numeric")
         if stride == 0:
-            # Like PyOpenGL: the values are converted to the GL type.
-            arr = np.ascontiguousarray(arr, dtype=dtype)
+            # Like PyOpenGL: the values are converted to the GL type (NaN and inf into
+            # an integer type as a C cast would, without NumPy's warning).
+            with np.errstate(invalid="ignore"):
+                arr = np.ascontiguousarray(arr, dtype=dtype)
             return arr.reshape(-1, size) if arr.size % size == 0 else arr.reshape(-1)[: arr.size // size * size].reshape(-1, size)
-        raw = np.ascontiguousarray(arr, dtype=dtype).view(np.uint8).reshape(-1)
+        with np.errstate(invalid="ignore"):
+            raw = np.ascontiguousarray(arr, dtype=dtype).view(np.uint8).reshape(-1)
     item = np.dtype(dtype).itemsize
     step = stride if stride else size * item
     if raw.size < size * item:
