@@ -367,9 +367,30 @@ def _draw(op, args, mode, indices):
     if not st.arrays.vertex.enabled or _array_data(st.arrays.vertex) is None:
         return  # spec 2.8: nothing is drawn without the vertex array
     got = gather(st, indices)
-    if got is None:
+    edges = _edge_flags(st, indices)
+    if got is None or edges is False:
         return C.invalid_operation(op, *args, hint="index beyond the end of an enabled array")
-    state_draw.draw(ctx, prim, *got)
+    state_draw.draw(ctx, prim, *got, edges)
+
+
+def _edge_flags(st, indices):
+    """The drawn vertices' edge flags (spec 2.6.2, 2.8): from GL_EDGE_FLAG_ARRAY when it
+    is enabled, else the current flag; None when all are boundary, False when an
+    index is past the array's end."""
+    arr = st.arrays.edge_flag
+    if isinstance(indices, slice):
+        indices = np.arange(indices.start or 0, indices.stop, dtype=np.int64)
+    if arr.enabled:
+        data = _array_data(arr)
+        if data is not None:
+            idx = np.asarray(indices, np.int64)
+            if idx.size and int(idx.max()) >= data.shape[0]:
+                return False
+            flags = data.reshape(data.shape[0], -1)[idx, 0] != 0
+            return None if flags.all() else flags
+    if st.current.edge_flag:
+        return None
+    return np.zeros(len(indices), np.bool_)
 
 
 def glDrawArrays(mode, first, count):

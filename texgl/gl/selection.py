@@ -113,10 +113,11 @@ def record_feedback(values) -> None:
             sel.feedback_overflow = True
 
 
-def draw_batch(ctx, kind, modes, starts, positions, records, params) -> None:
+def draw_batch(ctx, kind, modes, starts, positions, records, params, edges=None) -> None:
     """A draw in GL_SELECT or GL_FEEDBACK mode (called by texgl/state/draw.py)."""
     sel = ctx.state.selection
-    win, attrs, prims = SEL.window_primitives(kind, modes, starts, positions, records, params)
+    args = (kind, modes, starts, positions, records, params)
+    win, attrs, prims = SEL.window_primitives(*args, *(() if edges is None else (edges,)))
     if sel.mode == "select":
         zr = SEL.depth_range(win, prims)
         if zr is not None:

@@ -80,7 +80,7 @@ def glBegin(mode):
         prim = Primitive(int(mode))
     except ValueError:
         return C.invalid_enum("glBegin", mode)
-    st.batch = ImmediateBatch(prim)
+    st.batch = ImmediateBatch(prim, st.current.edge_flag)
 
 
 def glEnd():
@@ -92,7 +92,7 @@ def glEnd():
     st.batch = None
     if len(batch):
         positions, records = batch.arrays()
-        state_draw.draw(ctx, batch.mode, positions, records)
+        state_draw.draw(ctx, batch.mode, positions, records, batch.edge_flags())
     C.check_deferred("glEnd")
 
 
@@ -343,8 +343,12 @@ for _n in (1, 2, 3, 4):
 
 
 def glEdgeFlag(flag):
-    cur = C.current().state.current
-    cur.edge_flag = bool(flag)
+    """The current edge flag (spec 2.6.2): whether the edges that the next vertices
+    start are boundary edges, drawn in glPolygonMode GL_LINE / GL_POINT."""
+    st = C.current().state
+    st.current.edge_flag = bool(flag)
+    if st.batch is not None:
+        st.batch.set_edge_flag(bool(flag))
 
 
 def glEdgeFlagv(flag):

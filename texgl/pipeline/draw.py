@@ -105,8 +105,12 @@ class DrawParams:
     _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
 
 
+#: The edge flags of a batch whose edges are all boundary edges.
+NO_EDGE_FLAGS = np.zeros(0, np.bool_)
+
+
 def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.ndarray,
-               params: DrawParams) -> None:
+               params: DrawParams, edges: np.ndarray = NO_EDGE_FLAGS) -> None:
     """Run a batch through the front end and record its primitives in the frame.
 
     Parameters
@@ -121,6 +125,9 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     records : ndarray of float32, shape (n, VertexRecord.WIDTH)
         Per-vertex attributes.
     params : DrawParams
+    edges : ndarray of bool, shape (n,) or (0,)
+        The vertices' edge flags (glEdgeFlag, spec 2.6.2); empty when every
+        edge is a boundary edge.
     """
     scene = fb.scene
     consts = front_end_constants(params)
@@ -134,13 +141,14 @@ def draw_batch(fb, kind: int, modes, starts, positions: np.ndarray, records: np.
     args = (kind, modes, starts, positions, records, *consts, flat, float(params.line_width),
             point_params(params, smooth), params.fb_height, fb.width, _KIND_CODES)
     n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state, scene.geom,
-                       scene.info, scene.box, scene.planes, _links(kind, params))
+                       scene.info, scene.box, scene.planes, _links(kind, params), edges)
     if n < 0:
         # The frame's arrays are full: grow them (or run the frame) and draw again.
         scene.reserve(-n, words)
         row = scene.state_row(backend_state(params, fb, polygons, smooth))
         n, words = FE.draw(*args, row, scene.n, scene.n_planes, scene.kind, scene.state,
-                           scene.geom, scene.info, scene.box, scene.planes, _links(kind, params))
+                           scene.geom, scene.info, scene.box, scene.planes, _links(kind, params),
+                           edges)
     scene.commit(n, words)
 
 
@@ -575,7 +583,8 @@ def raster_position(position: np.ndarray, record: np.ndarray, params: DrawParams
     rec = np.ascontiguousarray(np.asarray(record, np.float32).reshape(1, -1))
     with np.errstate(all="ignore"):
         win, attrs, _, _, points, _ = FE.process(0, _ONE_POINT, _ONE_POINT_STARTS, pos, rec,
-                                                 *front_end_constants(params), _links(0, params))
+                                                 *front_end_constants(params), _links(0, params),
+                                                 NO_EDGE_FLAGS)
     if points.shape[0] == 0:
         return False, None, attrs[0]
     return True, win[0], attrs[0]

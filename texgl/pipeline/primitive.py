@@ -47,6 +47,6 @@ def assemble(mode: Primitive, n: int) -> Assembly:
     elif mode in (Primitive.LINES, Primitive.LINE_LOOP, Primitive.LINE_STRIP):
         lines = K.assemble_lines(modes, starts).astype(np.int32)
     else:
-        t, flags = K.assemble_triangles(modes, starts)
+        t, flags = K.assemble_triangles(modes, starts, np.zeros(0, np.bool_))
         tris = t.astype(np.int32)
     return Assembly(tris, flags, lines, points)

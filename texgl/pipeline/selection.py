@@ -38,7 +38,8 @@ VERTEX_LAYOUT = {"2d": (2, False, False), "3d": (3, False, False),
                  "4d_color_texture": (4, True, True)}
 
 
-def window_primitives(kind: int, modes, starts, positions, records, params):
+def window_primitives(kind: int, modes, starts, positions, records, params,
+                      edges=D.NO_EDGE_FLAGS):
     """The primitives of one batch that survive clipping and culling.
 
     Returns ``(win, attrs, prims)``: the window vertices float64 (n, 4) (x, y,
@@ -49,7 +50,7 @@ def window_primitives(kind: int, modes, starts, positions, records, params):
     with np.errstate(all="ignore"):
         win, attrs, tris, lines, points, runs = FE.process(
             kind, modes, starts, positions, records, *D.front_end_constants(params),
-            D._links(kind, params))
+            D._links(kind, params), edges)
     first = _strip_starts(modes, starts) if kind == 1 else None
     prims = []
     for r in range(runs.shape[0]):

@@ -275,25 +275,29 @@ def draw_runs(ctx, runs, positions: np.ndarray, records: np.ndarray) -> None:
                   _wide_enough(records[rows], params), params)
 
 
-def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
+def draw(ctx, mode, positions: np.ndarray, records: np.ndarray, edges=None) -> None:
     """Draw a batch: ``positions`` float64 (n, 4), ``records`` float32 (n, w): the
-    VertexRecord columns up to the last texture unit given (at least unit 0)."""
+    VertexRecord columns up to the last texture unit given (at least unit 0);
+    ``edges`` the vertices' edge flags (bool (n,)), None when all are boundary."""
     n = positions.shape[0]
     if n == 0:
         return
     params = draw_params(ctx)
     modes, starts = _one_segment(int(mode), n)
+    edges = pipeline_draw.NO_EDGE_FLAGS if edges is None else np.ascontiguousarray(edges, np.bool_)
     _dispatch(ctx, _KIND.get(mode, 2), modes, starts, np.ascontiguousarray(positions, np.float64),
-              _wide_enough(records, params), params)
+              _wide_enough(records, params), params, edges)
 
 
-def _dispatch(ctx, kind, modes, starts, positions, records, params) -> None:
+def _dispatch(ctx, kind, modes, starts, positions, records, params,
+              edges=pipeline_draw.NO_EDGE_FLAGS) -> None:
     """Rasterize the batch, or in GL_SELECT / GL_FEEDBACK mode report its primitives."""
     if ctx.state.selection.mode != "render":
         from ..gl import selection
-        selection.draw_batch(ctx, kind, modes, starts, positions, records, params)
+        selection.draw_batch(ctx, kind, modes, starts, positions, records, params, edges)
         return
-    pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts, positions, records, params)
+    pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts, positions, records, params,
+                             edges)
 
 
 _SEGMENTS: dict = {}

@@ -334,13 +334,29 @@ class ImmediateBatch:
     records of the batch without converting value by value.
     """
 
-    __slots__ = ("mode", "positions", "records", "width")
+    __slots__ = ("mode", "positions", "records", "width", "edge_changes")
 
-    def __init__(self, mode: Primitive):
+    def __init__(self, mode: Primitive, edge_flag: bool = True):
         self.mode = mode
         self.positions = array.array("d")
         self.records = array.array("f")
         self.width = 0
+        # glEdgeFlag between glBegin and glEnd: (vertex number, flag) from which the
+        # flag holds, starting with the flag current at glBegin (edge_flags()).
+        self.edge_changes = [(0, bool(edge_flag))]
+
+    def set_edge_flag(self, flag: bool) -> None:
+        """glEdgeFlag inside the batch: the flag of the vertices from the next one on."""
+        self.edge_changes.append((len(self), bool(flag)))
+
+    def edge_flags(self):
+        """The vertices' edge flags, bool (n,), or None when every one is a boundary."""
+        if all(f for _, f in self.edge_changes):
+            return None
+        out = np.ones(len(self), np.bool_)
+        for start, flag in self.edge_changes:
+            out[start:] = flag
+        return out
 
     def add(self, position, record) -> None:
         """Append one vertex: ``position`` 4 floats, ``record`` a VertexRecord prefix

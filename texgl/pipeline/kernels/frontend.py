@@ -41,7 +41,7 @@ VERTEX = KernelSignature.parse("vertex stage", (
 TRIANGLES = KernelSignature.parse("triangle stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C2['float32']}, {_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, "
-    "int64)"))
+    f"int64, {_C1['boolean']})"))
 LINES = KernelSignature.parse("line stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64)"))
@@ -74,13 +74,14 @@ LINK_LIGHT = 7
 @njit(cache=True, error_model="numpy")
 def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
             model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-            rflags, planes, vp, depth_range, links):
+            rflags, planes, vp, depth_range, links, edges):
     """Vertex and primitive stages of one batch (``links``: :func:`link`).
 
     The batch is consecutive segments of one ``kind`` (0 points, 1 lines,
     2 triangles): segment i is glBegin mode ``seg_modes[i]`` over vertices
-    seg_starts[i]..seg_starts[i+1].  Returns ``(win, attrs, tris, lines, points,
-    runs)`` (kernels/primitives.py).
+    seg_starts[i]..seg_starts[i+1]; ``edges`` the vertices' edge flags (empty:
+    all boundary).  Returns ``(win, attrs, tris, lines, points, runs)``
+    (kernels/primitives.py).
     """
     clip, attrs, back = _vertex(links[LINK_VERTEX])(
         pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
@@ -92,7 +93,8 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
         return _lines(links[LINK_LINES])(seg_modes, seg_starts, clip, attrs, rflags, planes, vp,
                                         depth_range, links[LINK_CLIP_LINES])
     return _triangles(links[LINK_TRIANGLES])(seg_modes, seg_starts, clip, attrs, back, rflags,
-                                            planes, vp, depth_range, links[LINK_CLIP_TRIANGLES])
+                                            planes, vp, depth_range, links[LINK_CLIP_TRIANGLES],
+                                            edges)
 
 
 N_LINKS = 8
@@ -268,7 +270,8 @@ def _needs(runs, wide, sprites):
 def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
          lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
          tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_params, hs, width,
-         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links):
+         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links,
+         edges):
     """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`link`).
 
     Returns ``(primitives, plane words)`` written, or ``(-primitives needed,
@@ -277,7 +280,7 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
     win, attrs, tris, lines, points, runs = process(
         kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
-        tex_mats, rflags, planes, vp, depth_range, links)
+        tex_mats, rflags, planes, vp, depth_range, links, edges)
     smooth = point_params[PP_SMOOTH] != 0
     prims = _needs(runs, line_width > 1.0 or smooth, point_params[PP_SPRITE] != 0 or smooth)
     words = prims * (3 * (attrs.shape[1] + 2) + (AA_WORDS if smooth else 0))

@@ -82,8 +82,13 @@ def triangle_count(mode, n):
 
 
 @njit(cache=True, **INTERNAL)
-def _triangles_of(mode, n, o, tris, flags, t0):
-    """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0."""
+def _triangles_of(mode, n, o, tris, flags, t0, edges):
+    """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0.
+
+    ``edges`` holds the vertices' edge flags (spec 2.6.2: a vertex flagged
+    non-boundary starts a non-boundary edge), or nothing when every edge is a
+    boundary.  They count for independent triangles, quads and polygons only:
+    every edge of a strip or fan is a boundary."""
     m = triangle_count(mode, n)
     for t in range(t0, t0 + m):
         flags[t, 0] = True
@@ -133,13 +138,20 @@ def _triangles_of(mode, n, o, tris, flags, t0):
             flags[t0 + k, 0] = True          # edge v(k+1) -> v(k+2)
             flags[t0 + k, 1] = k == m - 1    # closing edge v(n-1) -> v0
             flags[t0 + k, 2] = k == 0        # first edge v0 -> v1
+    if edges.shape[0] > 0 and (mode == P_TRIANGLES or mode == P_QUADS or mode == P_POLYGON):
+        # Edge e of each triangle starts at its corner e (for quads and polygons too).
+        for t in range(t0, t0 + m):
+            for e in range(3):
+                if not edges[tris[t, e]]:
+                    flags[t, e] = False
     return m
 
 
 @njit(cache=True)
-def assemble_triangles(modes, starts):
+def assemble_triangles(modes, starts, edges):
     """Triangles (last index provokes) and their edge flags (edge e: corner e -> e + 1)
-    of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1]."""
+    of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1].
+    ``edges``: the vertices' glEdgeFlag values, or empty for all boundary."""
     total = 0
     for i in range(modes.shape[0]):
         total += triangle_count(modes[i], starts[i + 1] - starts[i])
@@ -147,7 +159,7 @@ def assemble_triangles(modes, starts):
     flags = np.empty((total, 3), np.bool_)
     t = 0
     for i in range(modes.shape[0]):
-        t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t)
+        t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t, edges)
     return tris, flags
 
 
@@ -469,18 +481,19 @@ def _offset_depth(win, r, factor, units):
 
 @njit(cache=True, error_model="numpy")
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
-                   clipper):
+                   clipper, edges):
     """Triangles of a batch to window-space runs (see the module docstring).
 
     Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
     filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
     polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
     the front faces' polygon mode first, then the back faces', when they differ.
-    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`).
+    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`);
+    ``edges`` the vertices' edge flags (empty: all boundary).
     """
     n = clip.shape[0]
     base = attrs.shape[1]
-    tris, flags = assemble_triangles(modes, starts)
+    tris, flags = assemble_triangles(modes, starts, edges)
     two = back.shape[0] == n and n > 0
     if two:
         # Two-sided lighting: the back colours ride along through clipping.
