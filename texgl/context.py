@@ -98,8 +98,11 @@ class Context:
         """Give the context a new framebuffer of ``width`` x ``height`` (contents undefined)
         with the same buffers; the GL state is kept (a GLUT window being resized)."""
         width, height = _size(width, height)
+        self.framebuffer.execute()       # the pending draws count in an active query
         self.framebuffer = self._new_framebuffer(width, height)
         self.width, self.height = width, height
+        from .gl.queries import reopen_active_query
+        reopen_active_query(self)
 
     def make_current(self) -> "Context":
         """Make this context current in the calling thread; returns it."""

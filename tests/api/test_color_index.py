@@ -149,3 +149,17 @@ def test_bad_index_images_change_nothing():
     assert e.value.err == GL_INVALID_OPERATION
     px = np.frombuffer(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8)
     assert px.tolist() == [0, 0, 255, 255]
+
+
+def test_bitmap_index_textures():
+    # Mesa: I_TO_R = [0, 1], I_TO_A = [1, 1] give texels (255, 0, ?, 255) and (0, ...).
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, np.array([0.0, 1.0], np.float32))
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 2, np.array([1.0, 1.0], np.float32))
+    glBindTexture(GL_TEXTURE_2D, glGenTextures(1))
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 1, 0, GL_COLOR_INDEX, GL_BITMAP,
+                 bytes([0b10100000]))
+    out = np.frombuffer(glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8)
+    assert out.reshape(-1, 4)[:, 0].tolist() == [255, 0, 255, 0]
+    with pytest.raises(GLError) as e:
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 8, 1, 1, 0, GL_COLOR_INDEX, GL_BITMAP, bytes(1))
+    assert e.value.err == GL_INVALID_ENUM

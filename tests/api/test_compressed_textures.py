@@ -130,3 +130,17 @@ def test_uncompressed_data_with_an_s3tc_format_is_stored_as_given_and_warns():
     out = np.frombuffer(glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8)
     assert np.array_equal(out, px)
     assert glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED) == 0
+
+
+def test_compressed_proxies_run_at_once_in_display_lists_and_copies_are_refused():
+    glNewList(1, GL_COMPILE)
+    glCompressedTexImage2D(GL_PROXY_TEXTURE_2D, 0, DXT1_RGB, 4, 4, 0, bytes(8))
+    glEndList()
+    assert glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH) == 4
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, DXT1_RGB, 4, 4, 0, bytes(8))
+    assert _err(lambda: glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 4, 4)) \
+        == GL_INVALID_OPERATION
+    with pytest.raises(TypeError, match="img"):
+        glGetCompressedTexImage(GL_TEXTURE_2D, 0, [0] * 8)
+    out = bytearray(8)
+    assert glGetCompressedTexImage(GL_TEXTURE_2D, 0, out) is out

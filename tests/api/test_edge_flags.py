@@ -1,7 +1,8 @@
 """Edge flags (spec 2.6.2): in glPolygonMode GL_LINE an edge is drawn only when the
-vertex that starts it is flagged boundary.  Independent triangles, quads and
-polygons use the flags; strips and fans ignore them.  Mesa's image of the same
-calls is the registry scene polygon_mode_edge_flags."""
+vertex that starts it is flagged boundary.  Mesa applies the flags to strips
+and fans too (measured on softpipe: a fan of non-boundary vertices draws
+nothing).  Mesa's image of the same calls is the registry scene
+polygon_mode_edge_flags."""
 
 import numpy as np
 import pytest
@@ -49,9 +50,11 @@ def test_non_boundary_vertices_drop_the_edges_they_start():
     assert half[4, 10:20].all() and not half[10:20, 27].any()    # bottom kept, right dropped
 
 
-def test_strips_and_fans_ignore_edge_flags_and_lists_keep_them():
-    fan = _frame(_square([0, 0, 0, 0], GL_TRIANGLE_FAN))
-    assert fan.sum() > 80
+def test_strips_and_fans_use_edge_flags_and_lists_keep_them():
+    assert not _frame(_square([0, 0, 0, 0], GL_TRIANGLE_FAN)).any()
+    assert _frame(_square([1, 1, 1, 1], GL_TRIANGLE_FAN)).sum() > 80
+    only_v0 = _frame(_square([0, 1, 1, 1], GL_TRIANGLE_FAN))
+    assert 0 < only_v0.sum() < _frame(_square([1, 1, 1, 1], GL_TRIANGLE_FAN)).sum()
     assert np.array_equal(_frame(_square([1, 0, 1, 0]), listed=True), _frame(_square([1, 0, 1, 0])))
 
 
@@ -70,3 +73,26 @@ def test_edge_flag_array_and_current_flag():
     assert not _frame(lambda: draw([0, 0, 0])).any()
     assert _frame(lambda: draw([1, 0, 0]))[4, 10:20].all()
     assert glGetBooleanv(GL_EDGE_FLAG)
+
+
+def test_array_element_takes_the_edge_flag_array():
+    verts = np.array([[4.3, 4.2], [27.6, 4.4], [16.1, 27.1]], np.float32)
+
+    def draw():
+        glEnableClientState(GL_VERTEX_ARRAY)
+        glVertexPointer(2, GL_FLOAT, 0, verts)
+        glEnableClientState(GL_EDGE_FLAG_ARRAY)
+        glEdgeFlagPointer(0, np.array([1, 0, 0], np.uint8))
+        glBegin(GL_TRIANGLES)
+        for k in range(3):
+            glArrayElement(k)
+        glEnd()
+    by_element = _frame(draw)
+
+    def arrays():
+        glEnableClientState(GL_VERTEX_ARRAY)
+        glVertexPointer(2, GL_FLOAT, 0, verts)
+        glEnableClientState(GL_EDGE_FLAG_ARRAY)
+        glEdgeFlagPointer(0, np.array([1, 0, 0], np.uint8))
+        glDrawArrays(GL_TRIANGLES, 0, 3)
+    assert np.array_equal(by_element, _frame(arrays)) and by_element.any()

@@ -30,8 +30,9 @@ def test_index_values_are_kept_and_queried():
     assert glGetFloatv(GL_CURRENT_INDEX) == 3.5
     glIndexubv([7])
     assert glGetFloatv(GL_CURRENT_INDEX) == 7.0
-    glClearIndex(2.0)
+    glClearIndex(2.6)                          # Mesa keeps (GLuint) c
     assert glGetFloatv(GL_INDEX_CLEAR_VALUE) == 2.0
+    assert glGetIntegerv(GL_INDEX_WRITEMASK) == -1 and glGetFloatv(GL_INDEX_WRITEMASK) == -1.0
     glIndexMask(5)
     assert glGetIntegerv(GL_INDEX_WRITEMASK) == 5
     assert glGetBooleanv(GL_RGBA_MODE) and not glGetBooleanv(GL_INDEX_MODE)

@@ -146,3 +146,26 @@ def test_counts_add_up_over_parallel_lanes():
     glRectf(-1, -1, 0, 0)
     glEndQuery(GL_SAMPLES_PASSED)
     assert _result(5) == 256 * 256 + 128 * 128
+
+
+def test_a_restarted_query_counts_only_its_new_draws():
+    # Mesa: 256 (the second run's quarter of the window), not 1024 + 256.
+    q = int(glGenQueries(1)[0])
+    glBeginQuery(GL_SAMPLES_PASSED, q)
+    glRectf(-1, -1, 1, 1)
+    glEndQuery(GL_SAMPLES_PASSED)
+    glBeginQuery(GL_SAMPLES_PASSED, q)
+    glRectf(-1, -1, 0, 0)
+    glEndQuery(GL_SAMPLES_PASSED)
+    assert _result(q) == 256
+
+
+def test_an_active_query_counts_across_a_resize():
+    c = texgl.Context(32, 32)
+    glBeginQuery(GL_SAMPLES_PASSED, 9)
+    glRectf(-1, -1, 1, 1)
+    c.resize(16, 16)
+    glViewport(0, 0, 16, 16)
+    glRectf(-1, -1, 1, 1)
+    glEndQuery(GL_SAMPLES_PASSED)
+    assert _result(9) == 1024 + 256

@@ -56,10 +56,11 @@ def pixel_bytes(data, dtype) -> np.ndarray | None:
         return np.frombuffer(bytes(memoryview(data).cast("B")), np.uint8)
     if isinstance(data, (list, tuple, int, float, np.generic)):
         try:
-            with np.errstate(invalid="ignore"):    # NaN / inf into an integer type, as C casts
+            # NaN, inf and out-of-range values into the GL type, as C casts them
+            with np.errstate(invalid="ignore", over="ignore"):
                 arr = np.array(data, dtype=dtype)
         except (OverflowError, ValueError):
-            with np.errstate(invalid="ignore"):
+            with np.errstate(invalid="ignore", over="ignore"):
                 arr = np.array(data).astype(dtype)
         return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
     try:

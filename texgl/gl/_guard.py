@@ -268,7 +268,7 @@ def guard(fn, name: str | None = None):
 
     The guard is the one wrapper around an entry point, so a call pays for
     one extra Python frame: it also unwraps ctypes scalars (``GLuint(3)``:
-    PyOpenGL passes their value to C, texgl.\_surface.accepts_ctypes) and,
+    PyOpenGL passes their value to C, texgl._surface.accepts_ctypes) and,
     when ``fn`` is a display-list recorder (texgl.gl.lists.recordable), does
     the recorder's check itself around the function it records.
     """

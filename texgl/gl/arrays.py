@@ -60,10 +60,10 @@ def _decode_pointer(data, dtype, size, stride):
         if stride == 0:
             # Like PyOpenGL: the values are converted to the GL type (NaN and inf into
             # an integer type as a C cast would, without NumPy's warning).
-            with np.errstate(invalid="ignore"):
+            with np.errstate(invalid="ignore", over="ignore"):
                 arr = np.ascontiguousarray(arr, dtype=dtype)
             return arr.reshape(-1, size) if arr.size % size == 0 else arr.reshape(-1)[: arr.size // size * size].reshape(-1, size)
-        with np.errstate(invalid="ignore"):
+        with np.errstate(invalid="ignore", over="ignore"):
             raw = np.ascontiguousarray(arr, dtype=dtype).view(np.uint8).reshape(-1)
     item = np.dtype(dtype).itemsize
     step = stride if stride else size * item
@@ -487,7 +487,16 @@ def glArrayElement(i):
     positions, records = got
     if st.batch is None:
         return
-    # Attributes set by glArrayElement become current, as with glColor etc. (spec 2.8).
+    # Attributes set by glArrayElement become current, as with glColor etc. (spec 2.8),
+    # the edge flag included.
+    ef = st.arrays.edge_flag
+    if ef.enabled:
+        data = _array_data(ef)
+        if data is not None and k < data.shape[0]:
+            flag = bool(data.reshape(data.shape[0], -1)[k, 0])
+            if flag != st.current.edge_flag:
+                st.current.edge_flag = flag
+                st.batch.set_edge_flag(flag)
     st.batch.add(positions[0].tolist(), records[0].tolist())
 
 
@@ -564,9 +573,13 @@ def glInterleavedArrays(format, stride, pointer):
     arrays = st.arrays
     tex = arrays.texcoord[arrays.client_active_texture]
 
+    base = _address(pointer)
+
     def put(arr, size, gltype, offset):
         data = _decode_pointer(raw[offset:], _DTYPES[gltype], size, step)
         arr.size, arr.type_name, arr.stride, arr.data, arr.enabled = size, gltype, int(stride), data, True
+        arr.buffer, arr.offset = None, 0
+        arr.pointer = None if base is None else base + offset     # glGetPointerv, as Mesa
 
     for arr in (tex, arrays.color, arrays.normal, arrays.edge_flag, arrays.index,
                 arrays.secondary_color, arrays.fog_coord):

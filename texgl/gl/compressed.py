@@ -198,11 +198,16 @@ def glGetCompressedTexImage(target, level, img=None):
         return C.invalid_operation(op, *args, hint="the image is not compressed")
     out = np.array(image.compressed)
     if img is not None:
-        dst = np.asarray(img)
-        flat = dst.reshape(-1).view(np.uint8)
-        if flat.size < out.size:
-            raise ValueError(f"{op}: img has {flat.size} bytes, the image has {out.size}")
-        flat[:out.size] = out
+        from ..errors import ArgumentTypeError, ArgumentValueError
+        try:
+            view = memoryview(img).cast("B")
+        except (TypeError, ValueError):
+            raise ArgumentTypeError(op, "img", img, "a writable contiguous buffer (a numpy "
+                                    "array, bytearray or ctypes array)") from None
+        if view.readonly or view.nbytes < out.size:
+            raise ArgumentValueError(op, "img", message=f"needs {out.size} writable bytes, "
+                                     f"has {view.nbytes}{' (read-only)' if view.readonly else ''}")
+        view[:out.size] = out.tobytes()
         return img
     return out
 

@@ -46,10 +46,12 @@ glIndexub, glIndexubv = _make_index("ub")
 
 
 def glClearIndex(c):
-    """The colour index the colour buffers clear to (spec 4.2.3); unused in RGBA mode."""
+    """The colour index the colour buffers clear to (spec 4.2.3); unused in RGBA mode.
+    Kept as Mesa keeps it: truncated to an unsigned integer."""
     value = V.number("glClearIndex", "c", c)
     if C.outside_begin_end("glClearIndex", (c,)):
-        C.current().state.fragment.clear_index = value
+        v = int(value) if value == value and abs(value) < 2.0 ** 63 else 0
+        C.current().state.fragment.clear_index = v & 0xFFFFFFFF
 
 
 def glIndexMask(mask):
@@ -62,7 +64,9 @@ def glIndexMask(mask):
 getters({
     K.GL_CURRENT_INDEX: lambda st: st.current.index,
     K.GL_INDEX_CLEAR_VALUE: lambda st: st.fragment.clear_index,
-    K.GL_INDEX_WRITEMASK: lambda st: st.fragment.index_mask,
+    # As a signed GLint, the way Mesa returns the mask (-1 for all bits).
+    K.GL_INDEX_WRITEMASK: lambda st: st.fragment.index_mask - (1 << 32)
+    if st.fragment.index_mask >= 1 << 31 else st.fragment.index_mask,
     K.GL_INDEX_MODE: lambda st: False,
     K.GL_INDEX_BITS: lambda st: 0,
 })

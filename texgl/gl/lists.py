@@ -194,7 +194,7 @@ def _capture_plain(st, fn, args, kwargs):
 
 
 # Pixel-unpacking commands use the GL_UNPACK_* state of compile time (spec 5.4).
-_UNPACKS = re.compile(r"^gl(TexImage|TexSubImage|DrawPixels|Bitmap|PolygonStipple|ColorTable|"
+_UNPACKS = re.compile(r"^gl(TexImage|TexSubImage|CompressedTexImage|DrawPixels|Bitmap|PolygonStipple|ColorTable|"
                       r"ColorSubTable|ConvolutionFilter|SeparableFilter)")
 _PROXIES = {int(K.GL_PROXY_TEXTURE_1D), int(K.GL_PROXY_TEXTURE_2D), int(K.GL_PROXY_TEXTURE_3D),
             int(K.GL_PROXY_TEXTURE_CUBE_MAP)}
@@ -202,7 +202,7 @@ _PROXIES = {int(K.GL_PROXY_TEXTURE_1D), int(K.GL_PROXY_TEXTURE_2D), int(K.GL_PRO
 
 def _capture_unpack(st, fn, args, kwargs):
     name = fn.__name__
-    if name.startswith("glTexImage"):
+    if name.startswith(("glTexImage", "glCompressedTexImage")):
         target = args[0] if args else kwargs.get("target")
         try:
             if int(target) in _PROXIES:     # spec 5.4: proxy images are not compiled

@@ -104,10 +104,23 @@ def glBeginQuery(target, id):
     if obj is None:
         obj = qs.objects[name] = QueryObject(name)
         qs.next_name = max(qs.next_name, name + 1)
+    scene = ctx.framebuffer.scene
+    if obj in scene.query_counters:
+        # Draws of its previous run are still pending: count them first, so the
+        # restart counts from 0.
+        ctx.framebuffer.execute()
     obj.ever_begun = True
     obj.samples = 0
     qs.active = obj
-    ctx.state.fragment.query_slot = ctx.framebuffer.scene.open_query(obj)
+    ctx.state.fragment.query_slot = scene.open_query(obj)
+
+
+def reopen_active_query(ctx) -> None:
+    """After the context's framebuffer was replaced (Context.resize): the active query
+    counts on in the new frame."""
+    qs = ctx.state.queries
+    if qs.active is not None:
+        ctx.state.fragment.query_slot = ctx.framebuffer.scene.open_query(qs.active)
 
 
 def _end(ctx, qs) -> None:

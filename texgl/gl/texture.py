@@ -300,7 +300,11 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     if data is None:
         rgba = np.zeros((d, h, w, 4), np.float32)
     elif fmt == PixelFormat.COLOR_INDEX:
-        idx = PT.unpack_indices(data, ptype, w, h, d, store)
+        if ptype == PixelType.BITMAP:
+            from .rasterpos import _bitmap_bits
+            idx = _bitmap_bits(data, w, h, store).astype(np.int64)[None]
+        else:
+            idx = PT.unpack_indices(data, ptype, w, h, d, store)
         rgba = PT.index_to_rgba(idx, C.current().state.pixel_transfer, shift_and_offset=True)
     elif fmt == PixelFormat.DEPTH_COMPONENT:
         comps = PT.unpack_pixels(data, fmt, ptype, w, h, d, store)
@@ -348,12 +352,26 @@ def _format_compatible(op, args, fmt: PixelFormat, texfmt: TexFormat) -> bool:
     return True
 
 
+def _check_image_format_type(op, args, format, type, dims):
+    """check_format_type for texture images: GL_BITMAP goes with GL_COLOR_INDEX
+    (a 1D or 2D image of indices 0 and 1, as Mesa takes it)."""
+    ft = check_format_type(op, args, format, type, allow_bitmap=True)
+    if ft is not None and ft[1] == PixelType.BITMAP and dims == 3:
+        C.invalid_enum(op, *args, hint="GL_BITMAP data does not make 3D textures")
+        return None
+    return ft
+
+
 def _client_data(op, args, st, pixels, fmt, ptype, w, h, d):
     """The pixel argument as uint8, or False after reporting short data."""
     buf = pixel_bytes(pixels, array_dtype(ptype))
     if buf is None:
         return None
-    need = PT.required_bytes(fmt, ptype, w, h, d, pixel_stores(st).unpack)
+    if ptype == PixelType.BITMAP:
+        from .rasterpos import _bitmap_bytes
+        need = _bitmap_bytes(w, h, pixel_stores(st).unpack)
+    else:
+        need = PT.required_bytes(fmt, ptype, w, h, d, pixel_stores(st).unpack)
     if buf.size < need:
         C.invalid_operation(op, *args, hint=f"pixel data has {buf.size} bytes, the image needs {need}")
         return False
@@ -377,7 +395,7 @@ def _tex_image(op, args, dims, targets, target, level, internalformat, w, h, d, 
     d = V.integer(op, "depth", d)
     if not _check_level(op, args, t, level):
         return
-    ft = check_format_type(op, args, format, type)
+    ft = _check_image_format_type(op, args, format, type, dims)
     if ft is None:
         return
     fmt, ptype = ft
@@ -495,7 +513,7 @@ def _tex_sub_image(op, args, dims, targets, target, level, offsets, sizes, forma
         return
     t, face = r
     level = int(level)
-    ft = check_format_type(op, args, format, type)
+    ft = _check_image_format_type(op, args, format, type, dims)
     if ft is None:
         return
     fmt, ptype = ft
@@ -634,6 +652,9 @@ def _copy_tex_sub_image(op, args, dims, target, level, offsets, x, y, w, h):
     offsets = [int(o) for o in offsets] + [0] * (3 - len(offsets))
     if not _sub_region(op, args, img, offsets, (w, h, 1)):
         return
+    if img.compressed is not None:
+        return C.invalid_operation(op, *args, hint="texgl does not encode S3TC: a compressed "
+                                   "image takes blocks (glCompressedTexSubImage2D)")
     if w == 0 or h == 0:
         return
     texels = _framebuffer_texels(ctx, x, y, w, h, img.fmt)

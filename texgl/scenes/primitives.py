@@ -1033,3 +1033,24 @@ def polygon_mode_edge_flags(GL, GLU):
     GL.glDisableClientState(GL.GL_EDGE_FLAG_ARRAY)
     GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
     GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+
+
+@scene(64, 32, tags=("polygon_mode", "edge_flags", "strips"))
+def polygon_mode_edge_flags_strips(GL, GLU):
+    """Edge flags on triangle strips, fans and quad strips in GL_LINE mode, as Mesa applies them (each triangle's edge e drawn when its corner e is flagged)."""
+    ortho(GL, 64, 32)
+    GL.glClearColor(0.1, 0.1, 0.12, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    pts = [(0.3, 3.2), (18.4, 4.1), (1.2, 15.3), (17.6, 16.4), (0.8, 28.1), (18.2, 27.3)]
+    for j, (mode, pattern) in enumerate(((GL.GL_TRIANGLE_STRIP, 0b1011),
+                                         (GL.GL_TRIANGLE_FAN, 0b0110),
+                                         (GL.GL_QUAD_STRIP, 0b1101))):
+        GL.glColor3f(*((1.0, 0.8, 0.3), (0.3, 0.9, 1.0), (0.9, 0.4, 1.0))[j])
+        GL.glBegin(mode)
+        for i, (x, y) in enumerate(pts):
+            GL.glEdgeFlag(bool((pattern >> (i % 4)) & 1))
+            GL.glVertex2f(x + 21 * j + 1.1, y)
+        GL.glEnd()
+    GL.glEdgeFlag(GL.GL_TRUE)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)

@@ -163,7 +163,7 @@ class FragmentState(Versioned):
         self.clear_stencil = 0
         # Colour-index buffer state (spec 4.2.2-4.2.3): kept and queryable; an RGBA
         # context has no index buffer for it to act on.
-        self.clear_index = 0.0
+        self.clear_index = 0
         self.index_mask = 0xFFFFFFFF
         # The scene slot of the active occlusion query (texgl.gl.queries), or -1:
         # draws count their passing samples into it.  Not attribute state.

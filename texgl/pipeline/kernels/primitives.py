@@ -87,8 +87,9 @@ def _triangles_of(mode, n, o, tris, flags, t0, edges):
 
     ``edges`` holds the vertices' edge flags (spec 2.6.2: a vertex flagged
     non-boundary starts a non-boundary edge), or nothing when every edge is a
-    boundary.  They count for independent triangles, quads and polygons only:
-    every edge of a strip or fan is a boundary."""
+    boundary.  Mesa applies them to every mode, strips and fans included
+    (the spec leaves those open): edge e of a triangle keeps its flag only
+    when its corner e's vertex is flagged (measured on softpipe)."""
     m = triangle_count(mode, n)
     for t in range(t0, t0 + m):
         flags[t, 0] = True
@@ -138,8 +139,8 @@ def _triangles_of(mode, n, o, tris, flags, t0, edges):
             flags[t0 + k, 0] = True          # edge v(k+1) -> v(k+2)
             flags[t0 + k, 1] = k == m - 1    # closing edge v(n-1) -> v0
             flags[t0 + k, 2] = k == 0        # first edge v0 -> v1
-    if edges.shape[0] > 0 and (mode == P_TRIANGLES or mode == P_QUADS or mode == P_POLYGON):
-        # Edge e of each triangle starts at its corner e (for quads and polygons too).
+    if edges.shape[0] > 0:
+        # Edge e of each triangle starts at its corner e.
         for t in range(t0, t0 + m):
             for e in range(3):
                 if not edges[tris[t, e]]:
