@@ -6,9 +6,9 @@ glVertex3dv or a colour-and-vertex function, GLU_TESS_END glEnd), so each
 image depends on the tessellator producing libGLU's primitives: a wrong
 winding decision leaves a hole or fills one, a combine vertex with the
 wrong weights shows as a colour seam, and GL_LINE mode shows every
-triangle edge.  (Edge-flag output is compared callback by callback in
-tests/glu/test_glu_tess_mesa.py, not here: texgl's immediate mode does not
-yet apply glEdgeFlag to GL_LINE polygons.)
+triangle edge, or with glEdgeFlag as the edge-flag callback only the
+boundary's (tess_edge_flag_outlines).  The callback sequences themselves are
+compared call by call in tests/glu/test_glu_tess_mesa.py.
 """
 
 from __future__ import annotations
@@ -140,3 +140,26 @@ def tess_polygon_with_hole(GL, GLU):
                 normal=(0.0, 0.0, -1.0))
     GL.glColor3f(1.0, 0.3, 0.6)
     _tessellate(GL, GLU, [a, b], rule=GLU.GLU_TESS_WINDING_ABS_GEQ_TWO, combine=combine)
+
+
+@scene(_W, _W // 2, tags=("glu", "tessellator", "edge-flag", "polygon_mode"))
+def tess_edge_flag_outlines(GL, GLU):
+    """glEdgeFlag as the tessellator's edge-flag callback: in GL_LINE mode only the boundary
+    edges of the independent triangles it then emits are drawn (left: a polygon with a
+    hole; right: a {7/3} star under ODD), filled underneath."""
+    GL.glClearColor(0.08, 0.08, 0.1, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    outer = [(-0.9, -0.9, 0.0), (0.9, -0.9, 0.0), (0.9, 0.9, 0.0), (0.0, 0.3, 0.0),
+             (-0.9, 0.9, 0.0)]
+    hole = [(-0.4, -0.5, 0.0), (-0.4, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, -0.5, 0.0)]
+    combine = lambda c, d, w: (c[0], c[1], c[2])            # noqa: E731
+    for col, (contours, rule) in enumerate((([outer, hole], None),
+                                             ([_star(7, 3, 0.95)], GLU.GLU_TESS_WINDING_ODD))):
+        _cell(GL, col, 0, 2, 1, _W, _W // 2)
+        GL.glColor3f(0.25, 0.35, 0.6)
+        _tessellate(GL, GLU, contours, rule=rule, combine=combine, edge_flags=True)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+        GL.glColor3f(1.0, 0.9, 0.4)
+        _tessellate(GL, GLU, contours, rule=rule, combine=combine, edge_flags=True)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+        GL.glEdgeFlag(GL.GL_TRUE)
