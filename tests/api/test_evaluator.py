@@ -25,7 +25,7 @@ def ctx():
 def prims(ctx, monkeypatch):
     out = []
 
-    def capture(_ctx, mode, positions, records):
+    def capture(_ctx, mode, positions, records, edges=None):
         out.append((Primitive(mode), positions.copy(), records.copy()))
 
     def capture_segments(_ctx, segments):     # glEvalMesh2 draws its strips as segments
