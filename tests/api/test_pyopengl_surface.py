@@ -125,7 +125,11 @@ def test_ctypes_type_names_are_pyopengls():
 def test_unimplemented_functions_raise_not_implemented_error_naming_them():
     missing = [n for module in ("GL", "GLU", "GLUT")
                for n, st in _surface.status(module).items() if st == "missing"]
-    assert "gluNewTess" in missing and "gluNewNurbsRenderer" in missing
+    assert "gluNewTess" in missing
+    # GLU NURBS is implemented (texgl/glu/nurbs).
+    assert not [n for n in missing if "Nurbs" in n or n in (
+        "gluBeginCurve", "gluEndCurve", "gluBeginSurface", "gluEndSurface", "gluBeginTrim",
+        "gluEndTrim", "gluPwlCurve", "gluLoadSamplingMatrices")]
     for module, name in [(m, n) for m in ("GL", "GLU", "GLUT")
                          for n, st in _surface.status(m).items() if st == "missing"]:
         fn = getattr({"GL": GL, "GLU": GLU, "GLUT": GLUT}[module], name)

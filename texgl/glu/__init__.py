@@ -21,6 +21,9 @@ __all__ += ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps",
             "gluBuild2DMipmapLevels", "gluScaleImage"]
 from .mipmap3d import gluBuild3DMipmapLevels, gluBuild3DMipmaps  # noqa: E402
 __all__ += ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
+from . import nurbs as _nurbs  # noqa: E402  (libnurbs)
+from .nurbs import *  # noqa: F401,F403,E402
+__all__ += [n for n in _nurbs.__all__ if n not in __all__]
 
 
 def _install_guards() -> None:
@@ -30,12 +33,13 @@ def _install_guards() -> None:
 
     from ..gl._guard import install
     from . import errors, matrix, mipmap, mipmap3d, project, quadric
-    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
+    from .nurbs import api as nurbs_api
+    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, nurbs_api):
         install(mod, prefixes=("glu",))
     this = sys.modules[__name__]
     for name in __all__:
         if name.startswith("glu"):
-            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d):
+            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, nurbs_api):
                 if name in vars(mod):
                     setattr(this, name, getattr(mod, name))
                     break

@@ -21,7 +21,7 @@ from ._registry import REGISTRY, Scene, scene
 # Topic modules, in gallery order.  Importing them registers their scenes.
 SCENE_MODULES = ("wrap_filter", "texenv", "blending", "depth", "primitives",
                  "teximage", "lightmap", "lighting", "texgen", "cubemaps",
-                 "quadrics", "evaluators", "glut_shapes", "mipmaps",
+                 "quadrics", "evaluators", "nurbs", "glut_shapes", "mipmaps",
                  "envmap_figures", "display_lists", "lit_objects", "pixel_rects",
                  "glut_fonts", "bump")
 

@@ -1,0 +1,319 @@
+"""Trimmed surfaces: the trim loops in the parameter domain and the cells they cut.
+
+Trim curves are sampled as libGLU samples them: a gluPwlCurve is used as
+given; a NURBS trim curve is cut into Bezier arcs and each arc sampled at
+``(int)(size / (geo_step * arc_step))`` equal parameter steps
+(internals/arctess.cc ``tessellateNonlinear``, with ``NOELIMINATION``), where
+``geo_step`` is the surface's smallest relative step size
+(internals/quilt.cc ``findRates``: 0.4 x the range to start with) and
+``arc_step`` 1 / (the arc's largest parametric speed) when that is above 1
+(monotonizer.cc ``Subdivider::tessellate``); linear arcs are split at
+``geo_step`` (``tessellateLinear``).
+
+The region kept is where the loops' winding number is positive: loops run
+counter-clockwise around what is kept and clockwise around holes (the GLU
+convention).  Cells no loop crosses are drawn whole by libGLU's rectangle
+path (texgl/glu/nurbs/slicer.py); a cell a loop crosses is covered by
+texgl's own triangulation: a grid of libGLU's interior step sizes, whole
+grid squares as two triangles each, and the squares a loop crosses cut
+into trapezoids between the loop's edges (exact for the sampled loops).
+**Deliberate deviation:** libGLU cuts such cells into monotone polygons and
+fills them with nurbtess/sampleMonoPoly.cc; the covered parameter region is
+the same, its triangles differ, which shows as small shading differences
+near trim curves on lit, curved surfaces.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import sampling as S
+from .render import load_cell, cell_rates, Cell
+
+f32 = np.float32
+DEF_PATCH_STEPSIZE = 0.4
+
+
+def _bezier(pts: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Points of a Bezier arc (order, k) at parameters t (de Casteljau, float64)."""
+    a = np.broadcast_to(pts.astype(np.float64), (t.shape[0],) + pts.shape).copy()
+    tt = t[:, None]
+    for r in range(pts.shape[0] - 1, 0, -1):
+        a[:, :r] = a[:, :r] * (1 - tt[:, None]) + a[:, 1:r + 1] * tt[:, None]
+    return a[:, 0]
+
+
+def _linear(p, q, rate):
+    """``ArcTessellator::tessellateLinear`` of one segment (pwl_* / pwl)."""
+    s1, t1 = f32(p[0]), f32(p[1])
+    s2, t2 = f32(q[0]), f32(q[1])
+    rate = f32(rate)
+    if s1 == s2 or t1 == t2:
+        big = abs(f32(t2 - t1)) if s1 == s2 else abs(f32(s2 - s1))
+        n = max(1, 1 + int(f32(big / rate)))
+    else:
+        n = max(1, 1 + int(f32(abs(f32(s2 - s1)) / rate)), 1 + int(f32(abs(f32(t2 - t1)) / rate)))
+    w = np.arange(n + 1, dtype=np.float64) / n
+    out = (np.asarray(p, np.float64)[None] * (1 - w[:, None])
+           + np.asarray(q, np.float64)[None] * w[:, None]).astype(f32)
+    out[0], out[-1] = (s1, t1), (s2, t2)
+    return out
+
+
+class Region:
+    """The trimmed region of one surface.
+
+    Parameters
+    ----------
+    loops : list
+        One entry per gluBeginTrim/gluEndTrim: a list of curves, each
+        ``("pwl", points (n, 2 or 3))`` or ``("nurbs", breakpoints, bezier
+        points (segments, order, 2 or 3))``.
+    """
+
+    def __init__(self, loops):
+        self.source = loops
+        self.loops = []
+        self.seg = np.zeros((0, 2, 2))
+
+    # --- sampling the loops --------------------------------------------------------
+
+    def prepare(self, quilts, md, sb, tb) -> None:
+        """Sample every loop (needs the surface's rates) and index its segments."""
+        geo = None
+        for q in quilts:
+            if not q.vertex:
+                continue
+            rate = [f32(DEF_PATCH_STEPSIZE * float(q.sbreaks[-1] - q.sbreaks[0])),
+                    f32(DEF_PATCH_STEPSIZE * float(q.tbreaks[-1] - q.tbreaks[0]))]
+            for i in range(len(sb) - 1):
+                for j in range(len(tb) - 1):
+                    patches = load_cell([q], md, sb[i], sb[i + 1], tb[j], tb[j + 1], _NoBackend)
+                    r = cell_rates(Cell(sb[i], sb[i + 1], tb[j], tb[j + 1], {}, patches), md)
+                    es = f32(min(abs(float(sb[i + 1] - sb[i])), 1.0))
+                    et = f32(min(abs(float(tb[j + 1] - tb[j])), 1.0))
+                    rate[0] = min(rate[0], f32(r.step[0] / es))
+                    rate[1] = min(rate[1], f32(r.step[1] / et))
+            g = min(rate)
+            geo = g if geo is None else min(geo, g)
+        if geo is None:
+            geo = f32(DEF_PATCH_STEPSIZE)
+        self.loops = []
+        for loop in self.source:
+            pts = []
+            for curve in loop:
+                if curve[0] == "pwl":
+                    p = np.asarray(curve[1], np.float64)
+                    if p.shape[1] == 3:
+                        p = p[:, :2] / p[:, 2:3]
+                    pts.append(p)
+                    continue
+                _, breaks, bez = curve
+                rational = bez.shape[2] == 3
+                for arc in bez:
+                    uv = arc[:, :2] / arc[:, 2:3] if rational else arc[:, :2]
+                    vmax = S.curve_velocity(uv.astype(f32), 1, 1.0)
+                    arc_step = f32(1.0) / vmax if vmax > 1.0 else f32(1.0)
+                    if arc.shape[0] == 2:
+                        pts.append(_linear(uv[0], uv[1], geo).astype(np.float64))
+                        continue
+                    size = max(float(uv[:, 0].max() - uv[:, 0].min()),
+                               float(uv[:, 1].max() - uv[:, 1].min()))
+                    n = max(int(f32(f32(size) / f32(geo * arc_step))), 1)
+                    t = np.arange(n + 1, dtype=np.float64) / n
+                    h = _bezier(arc, t)
+                    p = h[:, :2] / h[:, 2:3] if rational else h[:, :2]
+                    p[0], p[-1] = uv[0], uv[-1]
+                    pts.append(p)
+            if pts:
+                self.loops.append(np.vstack(pts).astype(np.float64))
+        segs = []
+        for p in self.loops:
+            closed = np.vstack([p, p[:1]]) if np.any(p[0] != p[-1]) else p
+            segs.append(np.stack([closed[:-1], closed[1:]], axis=1))
+        self.seg = np.concatenate(segs) if segs else np.zeros((0, 2, 2))
+        keep = np.any(self.seg[:, 0] != self.seg[:, 1], axis=1)
+        self.seg = self.seg[keep]
+        self.lo = self.seg.min(axis=1)
+        self.hi = self.seg.max(axis=1)
+
+    # --- point and cell classification ------------------------------------------------
+
+    def winding(self, pts: np.ndarray) -> np.ndarray:
+        """Winding numbers of points (m, 2) around the loops."""
+        pts = np.asarray(pts, np.float64).reshape(-1, 2)
+        a = self.seg[None, :, 0]
+        b = self.seg[None, :, 1]
+        x = pts[:, None, 0]
+        y = pts[:, None, 1]
+        cross = (b[..., 0] - a[..., 0]) * (y - a[..., 1]) - (x - a[..., 0]) * (b[..., 1] - a[..., 1])
+        up = (a[..., 1] <= y) & (b[..., 1] > y) & (cross > 0)
+        down = (b[..., 1] <= y) & (a[..., 1] > y) & (cross < 0)
+        return up.sum(axis=1) - down.sum(axis=1)
+
+    def _touching(self, u0, u1, v0, v1) -> np.ndarray:
+        """Indices of segments that meet the closed rectangle (bbox, then exact)."""
+        cand = np.nonzero((self.hi[:, 0] >= u0) & (self.lo[:, 0] <= u1)
+                          & (self.hi[:, 1] >= v0) & (self.lo[:, 1] <= v1))[0]
+        out = [k for k in cand if _clip(self.seg[k], u0, u1, v0, v1) is not None]
+        return np.asarray(out, int)
+
+    def classify(self, u0, u1, v0, v1):
+        """"full", "empty" or "trimmed" for the cell [u0, u1] x [v0, v1], and its fixed sides.
+
+        A cell whose loops only run along its border (a gluPwlCurve on the
+        domain's edge, say) is whole, but those sides keep the trim curve's
+        own vertices: libGLU never resamples a piecewise-linear trim curve
+        (only the arcs its cell splits create), so such a side is drawn as
+        the chord between the cell's corners.  Returns (status, sides).
+        """
+        u0, u1, v0, v1 = float(u0), float(u1), float(v0), float(v1)
+        if self.seg.shape[0] == 0:
+            return "empty", {}
+        touching = self._touching(u0, u1, v0, v1)
+        sides = {}
+        for k in touching:
+            c = _clip(self.seg[k], u0, u1, v0, v1)
+            (x0, y0), (x1, y1) = c
+            for name, axis, val in (("left", 0, u0), ("right", 0, u1), ("bottom", 1, v0),
+                                    ("top", 1, v1)):
+                if c[0][axis] == val and c[1][axis] == val:
+                    sides.setdefault(name, []).extend([c[0], c[1]])
+                    break
+            else:
+                if (x0, y0) != (x1, y1):
+                    return "trimmed", {}
+        w = self.winding(np.array([[(u0 + u1) / 2, (v0 + v1) / 2]]))[0]
+        if w <= 0:
+            return "empty", {}
+        fixed = {}
+        for name, pts in sides.items():
+            axis = 1 if name in ("left", "right") else 0
+            vals = sorted(set([p[axis] for p in pts]
+                              + ([v0, v1] if axis == 1 else [u0, u1])))
+            if name in ("top", "left"):
+                vals = vals[::-1]
+            other = {"left": u0, "right": u1, "bottom": v0, "top": v1}[name]
+            arr = np.empty((len(vals), 2), np.float32)
+            arr[:, axis] = vals
+            arr[:, 1 - axis] = other
+            fixed[name] = arr
+        return "full", fixed
+
+    # --- triangulation -------------------------------------------------------------
+
+    def slice(self, cell, du, dv, ulinear, vlinear, ops) -> None:
+        """Fill the trimmed part of ``cell`` (see the module docstring)."""
+        s0, s1, t0, t1 = (float(cell.s0), float(cell.s1), float(cell.t0), float(cell.t1))
+        w, h = s1 - s0, t1 - t0
+        du, dv = abs(float(du)), abs(float(dv))
+        nu = 2 if du > w else 3 + int(f32(w / du))        # slice_new's line counts
+        nv = 2 if dv >= h else 2 + int(f32(h / dv))
+        us = s0 + (s1 - s0) * np.arange(nu) / (nu - 1)
+        vs = t0 + (t1 - t0) * np.arange(nv) / (nv - 1)
+        us[-1], vs[-1] = s1, t1
+        crossed = np.zeros((nv - 1, nu - 1), bool)
+        idx = self._touching(s0, s1, t0, t1)
+        for k in idx:
+            (a, b) = self.seg[k]
+            i0 = max(int(np.searchsorted(us, min(a[0], b[0]), side="right")) - 1, 0)
+            i1 = min(int(np.searchsorted(us, max(a[0], b[0]), side="left")), nu - 1)
+            j0 = max(int(np.searchsorted(vs, min(a[1], b[1]), side="right")) - 1, 0)
+            j1 = min(int(np.searchsorted(vs, max(a[1], b[1]), side="left")), nv - 1)
+            crossed[j0:max(j1, j0 + 1), i0:max(i1, i0 + 1)] = True
+        cu = (us[:-1] + us[1:]) / 2
+        cv = (vs[:-1] + vs[1:]) / 2
+        centre = np.stack(np.broadcast_arrays(cu[None, :], cv[:, None]), axis=-1).reshape(-1, 2)
+        inside = (self.winding(centre) > 0).reshape(nv - 1, nu - 1)
+        tris = []
+        jj, ii = np.nonzero(inside & ~crossed)
+        if jj.size:
+            a = np.stack([us[ii], vs[jj]], -1)
+            b = np.stack([us[ii], vs[jj + 1]], -1)
+            c = np.stack([us[ii + 1], vs[jj]], -1)
+            d = np.stack([us[ii + 1], vs[jj + 1]], -1)
+            # the two triangles of libGLU's interior grids (glMapGrid2 runs v from
+            # high to low): (b, a, d), (d, a, c), counter-clockwise in (u, v)
+            tris.append(np.stack([b, a, d, d, a, c], axis=1).reshape(-1, 2))
+        for j, i in zip(*np.nonzero(crossed)):
+            tris.append(self._square(us[i], us[i + 1], vs[j], vs[j + 1], idx))
+        tris = [t for t in tris if t.size]
+        if tris:
+            ops.append(("tris", np.vstack(tris).astype(f32)))
+
+    def _square(self, u0, u1, v0, v1, idx) -> np.ndarray:
+        pieces = []
+        for k in idx:
+            c = _clip(self.seg[k], u0, u1, v0, v1)
+            if c is not None and c[0][0] != c[1][0]:
+                pieces.append(c)
+        xs = sorted(set([u0, u1] + [p[0] for c in pieces for p in c if u0 < p[0] < u1]))
+        out = []
+        for xa, xb in zip(xs[:-1], xs[1:]):
+            if xb - xa <= 1e-12:
+                continue
+            xm = 0.5 * (xa + xb)
+            edges = []
+            for (p, q) in pieces:
+                lo_, hi_ = min(p[0], q[0]), max(p[0], q[0])
+                if lo_ <= xa + 1e-12 and hi_ >= xb - 1e-12:
+                    f = lambda x, p=p, q=q: p[1] + (q[1] - p[1]) * (x - p[0]) / (q[0] - p[0])  # noqa: E731
+                    edges.append((f(xm), f(xa), f(xb)))
+            edges.sort()
+            bounds = [(v0, v0, v0)] + edges + [(v1, v1, v1)]
+            mids = np.array([[xm, 0.5 * (bounds[k][0] + bounds[k + 1][0])]
+                             for k in range(len(bounds) - 1)])
+            keep = self.winding(mids) > 0
+            for k in np.nonzero(keep)[0]:
+                lo_, hi_ = bounds[k], bounds[k + 1]
+                if hi_[0] - lo_[0] <= 0:
+                    continue
+                a, b = (xa, lo_[1]), (xb, lo_[2])
+                c, d = (xb, hi_[2]), (xa, hi_[1])
+                out += [a, b, c, a, c, d]
+        return np.asarray(out, np.float64).reshape(-1, 2)
+
+    def outline(self, cell, backend) -> None:
+        """GLU_OUTLINE_PATCH of a trimmed cell: its kept edges and the loops in it."""
+        ops = []
+        for key in ("bottom", "left", "top", "right"):
+            p = cell.sides[key].astype(np.float64)
+            mid = 0.5 * (p[:-1] + p[1:])
+            keep = self.winding(mid) > 0
+            for k in np.nonzero(keep)[0]:
+                ops.append(("line", p[k:k + 2].astype(f32)))
+        for k in self._touching(cell.s0, cell.s1, cell.t0, cell.t1):
+            c = _clip(self.seg[k], float(cell.s0), float(cell.s1), float(cell.t0), float(cell.t1))
+            if c is not None:
+                ops.append(("line", np.asarray(c, f32)))
+        backend.ops(ops)
+
+
+def _clip(seg, u0, u1, v0, v1):
+    """Liang-Barsky: the part of segment (2, 2) inside the rectangle, or None."""
+    (x0, y0), (x1, y1) = seg
+    dx, dy = x1 - x0, y1 - y0
+    ta, tb = 0.0, 1.0
+    for p, q in ((-dx, x0 - u0), (dx, u1 - x0), (-dy, y0 - v0), (dy, v1 - y0)):
+        if p == 0:
+            if q < 0:
+                return None
+            continue
+        r = q / p
+        if p < 0:
+            ta = max(ta, r)
+        else:
+            tb = min(tb, r)
+        if ta > tb:
+            return None
+    return ((x0 + ta * dx, y0 + ta * dy), (x0 + tb * dx, y0 + tb * dy))
+
+
+class _NoBackendType:
+    """A backend that ignores map downloads (rates only)."""
+
+    def maps2(self, maps):
+        return None
+
+
+_NoBackend = _NoBackendType()

@@ -1,0 +1,209 @@
+"""GLU NURBS (SGI libnurbs as Mesa's libGLU ships it): curves, lit surfaces, trims, display modes.
+
+Each scene is drawn through the same GLU calls on Mesa (PyOpenGL + libGLU)
+and on texgl, so the sampling (GLU_SAMPLING_METHOD and tolerances, read
+from the modelview, projection and viewport at gluBegin*) and the
+tessellation must agree for the images to match.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._registry import scene
+
+W = H = 96
+_CUBIC = np.array([0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], np.float32)
+
+
+def _view(GL, GLU, w=W, h=H, dist=6.0, tilt=-55.0, spin=20.0):
+    GL.glViewport(0, 0, w, h)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, w / h, 1.0, 20.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (-0.4, 0.5, 1.0, 0.0))
+    GL.glTranslatef(0.0, 0.0, -dist)
+    GL.glRotatef(tilt, 1.0, 0.0, 0.0)
+    GL.glRotatef(spin, 0.0, 0.0, 1.0)
+
+
+def _light(GL):
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_NORMALIZE)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE, (0.85, 0.75, 0.35, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT, (0.3, 0.3, 0.3, 1.0))
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+
+
+def _hills(n=5):
+    """An n x n control net over [-1.5, 1.5]^2 with bumps (s index first)."""
+    pts = np.zeros((n, n, 3), np.float32)
+    for i in range(n):
+        for j in range(n):
+            x = -1.5 + 3.0 * i / (n - 1)
+            y = -1.5 + 3.0 * j / (n - 1)
+            pts[i, j] = (x, y, 0.9 * math.sin(1.7 * x) * math.cos(1.3 * y))
+    return pts
+
+
+def _knots(n, order):
+    inner = n - order
+    return np.array([0.0] * order + [(i + 1) / (inner + 1) for i in range(inner)] + [1.0] * order,
+                    np.float32)
+
+
+def _surface(GL, GLU, nurb, pts, order=4):
+    n = pts.shape[0]
+    k = _knots(n, order)
+    GLU.gluNurbsSurface(nurb, k, k, pts, GL.GL_MAP2_VERTEX_3)
+
+
+@scene(W, H, tags=("glu", "nurbs", "curve"))
+def nurbs_curve(GL, GLU):
+    """gluNurbsCurve: a cubic B-spline and a rational circle (GL_MAP1_VERTEX_4), path-length sampled."""
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _view(GL, GLU, tilt=0.0, spin=0.0)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 4.0)
+    GL.glColor3f(1.0, 1.0, 0.3)
+    pts = np.array([[-1.8, -1.2, 0.0], [-1.2, 1.4, 0.0], [-0.3, -1.5, 0.0], [0.4, 1.2, 0.0],
+                    [1.2, -0.9, 0.0], [1.8, 1.3, 0.0]], np.float32)
+    GLU.gluBeginCurve(nurb)
+    GLU.gluNurbsCurve(nurb, _knots(6, 4), pts, GL.GL_MAP1_VERTEX_3)
+    GLU.gluEndCurve(nurb)
+    s = math.sqrt(0.5)
+    circle = np.array([[1, 0, 0, 1], [s, s, 0, s], [0, 1, 0, 1], [-s, s, 0, s], [-1, 0, 0, 1],
+                       [-s, -s, 0, s], [0, -1, 0, 1], [s, -s, 0, s], [1, 0, 0, 1]], np.float32)
+    circle[:, :2] *= 0.9
+    knots = np.array([0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4], np.float32)
+    GL.glColor3f(0.3, 0.9, 1.0)
+    GLU.gluBeginCurve(nurb)
+    GLU.gluNurbsCurve(nurb, knots, circle, GL.GL_MAP1_VERTEX_4)
+    GLU.gluEndCurve(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "lighting"))
+def nurbs_surface_auto_normal(GL, GLU):
+    """gluNurbsSurface: a bicubic 5 x 5 net (four Bezier cells) lit with GL_AUTO_NORMAL."""
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 10.0)
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "lighting"))
+def nurbs_surface_default_tolerance(GL, GLU):
+    """gluNurbsSurface at libGLU's defaults (50-pixel path length): coarse, with a GL_MAP2_NORMAL map."""
+    _light(GL)
+    _view(GL, GLU)
+    nurb = GLU.gluNewNurbsRenderer()
+    pts = _hills(4)
+    GLU.gluBeginSurface(nurb)
+    GLU.gluNurbsSurface(nurb, _CUBIC, _CUBIC, pts, GL.GL_MAP2_NORMAL)
+    GLU.gluNurbsSurface(nurb, _CUBIC, _CUBIC, pts, GL.GL_MAP2_VERTEX_3)
+    GLU.gluEndSurface(nurb)
+
+
+def _trimmed(GL, GLU, nurb):
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluBeginTrim(nurb)
+    GLU.gluPwlCurve(nurb, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
+                    GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(nurb)
+    # a clockwise square hole (piecewise linear)
+    GLU.gluBeginTrim(nurb)
+    GLU.gluPwlCurve(nurb, np.array([[0.15, 0.15], [0.15, 0.4], [0.4, 0.4], [0.4, 0.15],
+                                    [0.15, 0.15]], np.float32), GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(nurb)
+    # a clockwise round hole: a closed periodic cubic B-spline trim curve
+    n = 8
+    ring = [(0.62 + 0.2 * math.cos(-2 * math.pi * i / n), 0.6 + 0.2 * math.sin(-2 * math.pi * i / n))
+            for i in range(n)]
+    ring = np.array(ring + ring[:3], np.float32)
+    knots = np.arange(len(ring) + 4, dtype=np.float32)
+    GLU.gluBeginTrim(nurb)
+    GLU.gluNurbsCurve(nurb, knots, ring, GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(nurb)
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "trim", "lighting"))
+def nurbs_surface_trimmed(GL, GLU):
+    """A trimmed NURBS surface: gluPwlCurve border and square hole, a NURBS-curve round hole."""
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 8.0)
+    _trimmed(GL, GLU, nurb)
+
+
+def _outline(GL, GLU, mode, trimmed=False):
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    _view(GL, GLU)
+    GL.glColor3f(0.9, 0.9, 0.5)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 12.0)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_DISPLAY_MODE, mode)
+    if trimmed:
+        _trimmed(GL, GLU, nurb)
+        return
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "outline"))
+def nurbs_outline_polygon(GL, GLU):
+    """GLU_OUTLINE_POLYGON: the tessellation's triangles and grid as lines."""
+    _outline(GL, GLU, GLU.GLU_OUTLINE_POLYGON)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "outline"))
+def nurbs_outline_patch(GL, GLU):
+    """GLU_OUTLINE_PATCH: the sampled edges of every Bezier cell."""
+    _outline(GL, GLU, GLU.GLU_OUTLINE_PATCH)
+
+
+def _sampled(GL, GLU, method, prop, value):
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_METHOD, method)
+    GLU.gluNurbsProperty(nurb, prop, value)
+    if method == GLU.GLU_DOMAIN_DISTANCE:
+        GLU.gluNurbsProperty(nurb, GLU.GLU_V_STEP, value * 0.5)
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "sampling"))
+def nurbs_sampling_parametric_error(GL, GLU):
+    """GLU_PARAMETRIC_ERROR sampling with GLU_PARAMETRIC_TOLERANCE 0.25 pixels."""
+    _sampled(GL, GLU, GLU.GLU_PARAMETRIC_ERROR, GLU.GLU_PARAMETRIC_TOLERANCE, 0.25)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "sampling"))
+def nurbs_sampling_domain_distance(GL, GLU):
+    """GLU_DOMAIN_DISTANCE sampling: GLU_U_STEP 12, GLU_V_STEP 6 samples per unit."""
+    _sampled(GL, GLU, GLU.GLU_DOMAIN_DISTANCE, GLU.GLU_U_STEP, 12.0)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "sampling"))
+def nurbs_sampling_object_path_length(GL, GLU):
+    """GLU_OBJECT_PATH_LENGTH sampling: a 0.2-unit object-space tolerance."""
+    _sampled(GL, GLU, GLU.GLU_OBJECT_PATH_LENGTH, GLU.GLU_SAMPLING_TOLERANCE, 0.2)
