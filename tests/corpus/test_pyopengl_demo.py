@@ -59,7 +59,7 @@ PROGRAMS = {
     "GLUT/gears.py": M,
     "GLUT/glutplane.py": M,
     "GLUT/gluttimerfunc_testCase.py": M,
-    "GLUT/molehill.py": Program("feature", "GLU NURBS surfaces (gluNewNurbsRenderer, gluNurbsSurface)"),
+    "GLUT/molehill.py": M,
     "GLUT/shader_test.py": Program("not_gl1", "GLSL shaders (OpenGL.GL.shaders, GL 2.0)",
                                    marker="OpenGL.GL.shaders"),
     "GLUT/tom/arraytest.py": M,
@@ -97,9 +97,9 @@ PROGRAMS = {
     "proesch/bezier/bezier.py": M,
     "proesch/colorCube/colorCube.py": M,
     "proesch/interactionMatrix/interactionPot.py": M,
-    "proesch/nurbs/nurbs.py": Program("feature", "GLU NURBS surfaces (gluNewNurbsRenderer)"),
-    "proesch/nurbsCurve/nurbsCircle.py": Program("feature", "GLU NURBS curves (gluNewNurbsRenderer)"),
-    "proesch/nurbsCurve/nurbsCurve.py": Program("feature", "GLU NURBS curves (gluNewNurbsRenderer)"),
+    "proesch/nurbs/nurbs.py": M,
+    "proesch/nurbsCurve/nurbsCircle.py": M,
+    "proesch/nurbsCurve/nurbsCurve.py": M,
     "proesch/shaderProg/textureShader.py": Program(
         "not_gl1", "GLSL shaders (ARB_shader_objects, GL 2.0)", marker="shader_objects"),
     "proesch/shaderProg/torusShader.py": Program(
