@@ -116,21 +116,23 @@ def nurbs_surface_default_tolerance(GL, GLU):
 
 
 def _trimmed(GL, GLU, nurb):
+    """A 7 x 7 bicubic net (4 x 4 Bezier cells of 0.25) trimmed by a border on the
+    domain's edge and two holes inside interior cells."""
     GLU.gluBeginSurface(nurb)
-    _surface(GL, GLU, nurb, _hills(5))
+    _surface(GL, GLU, nurb, _hills(7))
     GLU.gluBeginTrim(nurb)
     GLU.gluPwlCurve(nurb, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
                     GLU.GLU_MAP1_TRIM_2)
     GLU.gluEndTrim(nurb)
-    # a clockwise square hole (piecewise linear)
+    # a clockwise square hole (piecewise linear) inside the cell [0.25, 0.5]^2
     GLU.gluBeginTrim(nurb)
-    GLU.gluPwlCurve(nurb, np.array([[0.15, 0.15], [0.15, 0.4], [0.4, 0.4], [0.4, 0.15],
-                                    [0.15, 0.15]], np.float32), GLU.GLU_MAP1_TRIM_2)
+    GLU.gluPwlCurve(nurb, np.array([[0.29, 0.29], [0.29, 0.46], [0.46, 0.46], [0.46, 0.29],
+                                    [0.29, 0.29]], np.float32), GLU.GLU_MAP1_TRIM_2)
     GLU.gluEndTrim(nurb)
-    # a clockwise round hole: a closed periodic cubic B-spline trim curve
+    # a clockwise round hole: a closed periodic cubic B-spline trim curve in [0.5, 0.75]^2
     n = 8
-    ring = [(0.62 + 0.2 * math.cos(-2 * math.pi * i / n), 0.6 + 0.2 * math.sin(-2 * math.pi * i / n))
-            for i in range(n)]
+    ring = [(0.625 + 0.11 * math.cos(-2 * math.pi * i / n),
+             0.625 + 0.11 * math.sin(-2 * math.pi * i / n)) for i in range(n)]
     ring = np.array(ring + ring[:3], np.float32)
     knots = np.arange(len(ring) + 4, dtype=np.float32)
     GLU.gluBeginTrim(nurb)
@@ -161,19 +163,24 @@ def _outline(GL, GLU, mode, trimmed=False):
         _trimmed(GL, GLU, nurb)
         return
     GLU.gluBeginSurface(nurb)
+    # a bilinear GL_MAP2_COLOR_4 map over the same domain colours the lines
+    colours = np.array([[[1.0, 0.3, 0.2, 1.0], [0.2, 1.0, 0.3, 1.0]],
+                        [[0.3, 0.4, 1.0, 1.0], [1.0, 1.0, 0.3, 1.0]]], np.float32)
+    lin = np.array([0.0, 0.0, 1.0, 1.0], np.float32)
+    GLU.gluNurbsSurface(nurb, lin, lin, colours, GL.GL_MAP2_COLOR_4)
     _surface(GL, GLU, nurb, _hills(5))
     GLU.gluEndSurface(nurb)
 
 
 @scene(W, H, tags=("glu", "nurbs", "surface", "outline"))
 def nurbs_outline_polygon(GL, GLU):
-    """GLU_OUTLINE_POLYGON: the tessellation's triangles and grid as lines."""
+    """GLU_OUTLINE_POLYGON: the tessellation's triangles and grid as lines, coloured by a GL_MAP2_COLOR_4 map."""
     _outline(GL, GLU, GLU.GLU_OUTLINE_POLYGON)
 
 
 @scene(W, H, tags=("glu", "nurbs", "surface", "outline"))
 def nurbs_outline_patch(GL, GLU):
-    """GLU_OUTLINE_PATCH: the sampled edges of every Bezier cell."""
+    """GLU_OUTLINE_PATCH: the sampled edges of every Bezier cell, coloured by a GL_MAP2_COLOR_4 map."""
     _outline(GL, GLU, GLU.GLU_OUTLINE_PATCH)
 
 
