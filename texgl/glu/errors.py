@@ -22,9 +22,18 @@ _GLU_STRINGS = {
 }
 
 
+GLU_NURBS_ERROR1 = 100251
+
+
 def gluErrorString(errCode):
-    """The text of a GL or GLU error code, as bytes (PyOpenGL returns bytes)."""
+    """The text of a GL or GLU error code, as bytes (PyOpenGL returns bytes).
+
+    GLU_NURBS_ERROR1..37 give libGLU's NURBS messages (libutil/glue.c).
+    """
     code = int(errCode)
+    if GLU_NURBS_ERROR1 <= code <= GLU_NURBS_ERROR1 + 36:
+        from .nurbs.api import NURBS_ERRORS
+        return NURBS_ERRORS[code - GLU_NURBS_ERROR1 + 1].encode("ascii")
     text = _GLU_STRINGS.get(code) or _DESCRIPTIONS.get(code)
     return None if text is None else text.encode("ascii")
 
