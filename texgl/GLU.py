@@ -1,7 +1,9 @@
 """PyOpenGL-compatible ``GLU`` module: ``from texgl.GLU import *``.
 
-Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`); the GLU
-entry points texgl does not implement (the tessellator, NURBS) raise
+Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`): matrices and
+projection, quadrics, mipmaps and gluScaleImage, and NURBS
+(:mod:`texgl.glu.nurbs`, after SGI libnurbs as Mesa's libGLU ships it); the
+GLU entry points texgl does not implement (the polygon tessellator) raise
 NotImplementedError naming themselves.
 """
 
