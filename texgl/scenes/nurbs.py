@@ -115,10 +115,17 @@ def nurbs_surface_default_tolerance(GL, GLU):
     GLU.gluEndSurface(nurb)
 
 
-def _trimmed(GL, GLU, nurb):
+_COLOURS = np.array([[[1.0, 0.3, 0.2, 1.0], [0.2, 1.0, 0.3, 1.0]],
+                     [[0.3, 0.4, 1.0, 1.0], [1.0, 1.0, 0.3, 1.0]]], np.float32)
+_LINEAR = np.array([0.0, 0.0, 1.0, 1.0], np.float32)
+
+
+def _trimmed(GL, GLU, nurb, coloured=False):
     """A 7 x 7 bicubic net (4 x 4 Bezier cells of 0.25) trimmed by a border on the
     domain's edge and two holes inside interior cells."""
     GLU.gluBeginSurface(nurb)
+    if coloured:
+        GLU.gluNurbsSurface(nurb, _LINEAR, _LINEAR, _COLOURS, GL.GL_MAP2_COLOR_4)
     _surface(GL, GLU, nurb, _hills(7))
     GLU.gluBeginTrim(nurb)
     GLU.gluPwlCurve(nurb, np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], np.float32),
@@ -160,14 +167,11 @@ def _outline(GL, GLU, mode, trimmed=False):
     GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 12.0)
     GLU.gluNurbsProperty(nurb, GLU.GLU_DISPLAY_MODE, mode)
     if trimmed:
-        _trimmed(GL, GLU, nurb)
+        _trimmed(GL, GLU, nurb, coloured=True)
         return
     GLU.gluBeginSurface(nurb)
     # a bilinear GL_MAP2_COLOR_4 map over the same domain colours the lines
-    colours = np.array([[[1.0, 0.3, 0.2, 1.0], [0.2, 1.0, 0.3, 1.0]],
-                        [[0.3, 0.4, 1.0, 1.0], [1.0, 1.0, 0.3, 1.0]]], np.float32)
-    lin = np.array([0.0, 0.0, 1.0, 1.0], np.float32)
-    GLU.gluNurbsSurface(nurb, lin, lin, colours, GL.GL_MAP2_COLOR_4)
+    GLU.gluNurbsSurface(nurb, _LINEAR, _LINEAR, _COLOURS, GL.GL_MAP2_COLOR_4)
     _surface(GL, GLU, nurb, _hills(5))
     GLU.gluEndSurface(nurb)
 
@@ -214,3 +218,95 @@ def nurbs_sampling_domain_distance(GL, GLU):
 def nurbs_sampling_object_path_length(GL, GLU):
     """GLU_OBJECT_PATH_LENGTH sampling: a 0.2-unit object-space tolerance."""
     _sampled(GL, GLU, GLU.GLU_OBJECT_PATH_LENGTH, GLU.GLU_SAMPLING_TOLERANCE, 0.2)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "sampling"))
+def nurbs_sampling_subdivision(GL, GLU):
+    """A 1-pixel tolerance with GLU_U_STEP/GLU_V_STEP 20: libGLU halves cells until the steps fit."""
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 1.5)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_U_STEP, 20.0)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_V_STEP, 20.0)
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(4))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "texture"))
+def nurbs_surface_rational_textured(GL, GLU):
+    """A rational (GL_MAP2_VERTEX_4) half cylinder with a GL_MAP2_TEXTURE_COORD_2 checker map."""
+    from ._util import checker, make_texture
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    _view(GL, GLU, tilt=-60.0, spin=30.0)
+    make_texture(GL, checker(8, 8, 2, (250, 225, 120, 255), (60, 110, 210, 255)),
+                 filt=GL.GL_NEAREST)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    s = math.sqrt(0.5)
+    arc = [(1, 0, 1), (s, s, s), (0, 1, 1), (-s, s, s), (-1, 0, 1)]     # (x, z, w) half circle
+    pts = np.zeros((5, 2, 4), np.float32)
+    for i, (x, z, w) in enumerate(arc):
+        for j, y in enumerate((-1.4, 1.4)):
+            pts[i, j] = (1.3 * x * (1 if w == 1 else 1), y * w, 1.3 * z, w)
+    pts[:, :, 0] *= 1.0
+    sk = np.array([0, 0, 0, 1, 1, 2, 2, 2], np.float32)
+    tk = np.array([0, 0, 1, 1], np.float32)
+    tex = np.array([[[0.0, 0.0], [0.0, 3.0]], [[4.0, 0.0], [4.0, 3.0]]], np.float32)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 6.0)
+    GLU.gluBeginSurface(nurb)
+    GLU.gluNurbsSurface(nurb, np.array([0, 0, 2, 2], np.float32), tk, tex,
+                        GL.GL_MAP2_TEXTURE_COORD_2)
+    GLU.gluNurbsSurface(nurb, sk, tk, pts, GL.GL_MAP2_VERTEX_4)
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "culling"))
+def nurbs_culling_loaded_matrices(GL, GLU):
+    """GLU_CULLING (a surface outside the frustum is skipped) and gluLoadSamplingMatrices."""
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_CULLING, GL.GL_TRUE)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_AUTO_LOAD_MATRIX, GL.GL_FALSE)
+    # sample as if the viewport were 4 times smaller: a coarse tessellation
+    GLU.gluLoadSamplingMatrices(nurb, GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX),
+                                GL.glGetFloatv(GL.GL_PROJECTION_MATRIX), (0, 0, W // 4, H // 4))
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 2.0)
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+    GL.glTranslatef(30.0, 0.0, 0.0)          # far outside the view: culled
+    GLU.gluLoadSamplingMatrices(nurb, GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX),
+                                GL.glGetFloatv(GL.GL_PROJECTION_MATRIX), (0, 0, W, H))
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "tessellator"))
+def nurbs_tessellator_callbacks(GL, GLU):
+    """GLU_NURBS_TESSELLATOR: the callbacks draw the reported primitives with glBegin/glNormal/glVertex."""
+    _light(GL)
+    _view(GL, GLU)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_NURBS_MODE, GLU.GLU_NURBS_TESSELLATOR)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 10.0)
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_BEGIN, lambda mode: GL.glBegin(mode))
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_NORMAL, lambda n: GL.glNormal3f(n[0], n[1], n[2]))
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_VERTEX, lambda v: GL.glVertex3f(v[0], v[1], v[2]))
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_END, lambda: GL.glEnd())
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "trim", "outline"))
+def nurbs_trimmed_outline_patch(GL, GLU):
+    """GLU_OUTLINE_PATCH of the trimmed surface: cell edges and trim curves as coloured lines."""
+    _outline(GL, GLU, GLU.GLU_OUTLINE_PATCH, trimmed=True)
