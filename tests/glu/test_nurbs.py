@@ -284,3 +284,47 @@ def test_sampling_matrix_scales_clip_xy_by_half_the_viewport():
                                             (0, 0, 200, 100))
     p = sampling.transform(np.array([[0.5, 0.5, 0.3]]), smat, False)
     np.testing.assert_allclose(p[0], [50.0, 25.0, 0.0, 1.0])
+
+
+@pytest.mark.parametrize("loops, error", [
+    ([[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]], 0),
+    ([[[0, 0], [0, 1], [1, 1], [1, 0], [0, 0]]], 28),          # outer loop clockwise
+    ([[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]],
+      [[0.2, 0.2], [0.4, 0.2], [0.4, 0.4], [0.2, 0.4], [0.2, 0.2]]], 28),   # hole ccw
+    ([[[0, 0], [1, 0], [1, 1], [0, 1]]], 31),                  # not closed: unconnected
+])
+def test_trim_loops_are_checked_as_libglu_does(ctx, loops, error):
+    _scene_setup()
+    nurb = GLU.gluNewNurbsRenderer()
+    seen = []
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_ERROR, seen.append)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    pts = np.zeros((4, 4, 3), np.float32)
+    for i in range(4):
+        for j in range(4):
+            pts[i, j] = (2.0 * i - 3, 2.0 * j - 3, 0.0)
+    knots = [0, 0, 0, 0, 1, 1, 1, 1]
+    GLU.gluBeginSurface(nurb)
+    GLU.gluNurbsSurface(nurb, knots, knots, pts, GL.GL_MAP2_VERTEX_3)
+    for loop in loops:
+        GLU.gluBeginTrim(nurb)
+        GLU.gluPwlCurve(nurb, np.asarray(loop, np.float32), GLU.GLU_MAP1_TRIM_2)
+        GLU.gluEndTrim(nurb)
+    GLU.gluEndSurface(nurb)
+    assert seen == ([] if not error else [GLU.GLU_NURBS_ERROR1 - 1 + error])
+    assert bool(ctx.image()[..., :3].any()) == (not error)
+
+
+def test_unconnected_trim_curves_are_error_31(ctx):
+    nurb = GLU.gluNewNurbsRenderer()
+    seen = []
+    GLU.gluNurbsCallback(nurb, GLU.GLU_NURBS_ERROR, seen.append)
+    knots = [0, 0, 1, 1]
+    GLU.gluBeginSurface(nurb)
+    GLU.gluNurbsSurface(nurb, knots, knots, np.zeros((2, 2, 3)), GL.GL_MAP2_VERTEX_3)
+    GLU.gluBeginTrim(nurb)
+    GLU.gluPwlCurve(nurb, np.array([[0, 0], [1, 0], [1, 1]], np.float32), GLU.GLU_MAP1_TRIM_2)
+    GLU.gluPwlCurve(nurb, np.array([[0.5, 1], [0, 0]], np.float32), GLU.GLU_MAP1_TRIM_2)
+    GLU.gluEndTrim(nurb)
+    GLU.gluEndSurface(nurb)
+    assert seen == [GLU.GLU_NURBS_ERROR31]

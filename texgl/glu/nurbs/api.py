@@ -563,7 +563,9 @@ def gluEndSurface(nurb):
         return r._error(8)
     region = Region(trims) if trims else None
     rates = r.domain_rates if r.mapdesc.method == S.N_DOMAINDISTANCE and r.domain_distance else None
-    R.draw_surface(quilts, r.mapdesc, r.display, rates, _backend(r), region)
+    err = R.draw_surface(quilts, r.mapdesc, r.display, rates, _backend(r), region)
+    if err:
+        r._error(err)
 
 
 def gluNurbsSurface(nurb, *args):

@@ -314,15 +314,24 @@ def draw_surface(quilts, md, display, domain_rates, backend, trims=None) -> None
         (GLU_U_STEP, GLU_V_STEP) when GLU_DOMAIN_DISTANCE is the sampling method.
     backend : output backend
     trims : trim.Region or None
+
+    Returns
+    -------
+    int
+        0, or the GLU NURBS error number of bad trim loops (nothing is drawn).
     """
     sb = merged_breaks(quilts, 0)
     tb = merged_breaks(quilts, 1)
     if len(sb) < 2 or len(tb) < 2:
-        return
+        return 0
     if md.culling:
         for q in quilts:
             if q.vertex and S.cull(S.transform(q.pts, md.cmat, q.rational)) == S.CULL_TRIVIAL_REJECT:
-                return
+                return 0
+    if trims is not None:
+        err = trims.prepare(quilts, md, sb, tb)
+        if err:
+            return err
     wire = display != "fill"
     backend.begin_surface(wire, wire)
     if trims is None and domain_rates is not None and display != "outline_patch":
@@ -334,9 +343,7 @@ def draw_surface(quilts, md, display, domain_rates, backend, trims=None) -> None
                 backend.ops([("grid", sb[i], sb[i + 1], nu, tb[j + 1], tb[j], nv),
                              ("mesh", 0, nu, 0, nv)])
         backend.end_surface()
-        return
-    if trims is not None:
-        trims.prepare(quilts, md, sb, tb)
+        return 0
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             a0, b0, a1, b1 = sb[i], sb[i + 1], tb[j], tb[j + 1]
@@ -350,3 +357,4 @@ def draw_surface(quilts, md, display, domain_rates, backend, trims=None) -> None
             sampling_split(cell, md, display, MAX_SUBDIVISIONS, 0, backend,
                            None if status == "full" else trims)
     backend.end_surface()
+    return 0

@@ -78,8 +78,14 @@ class Region:
 
     # --- sampling the loops --------------------------------------------------------
 
-    def prepare(self, quilts, md, sb, tb) -> None:
-        """Sample every loop (needs the surface's rates) and index its segments."""
+    def prepare(self, quilts, md, sb, tb) -> int:
+        """Sample every loop (needs the surface's rates) and index its segments.
+
+        Returns 0, or the GLU NURBS error number libGLU reports for the loops
+        (nothing is drawn then): 31 when a loop's curves do not join up or the
+        loop is not closed, 28 when a loop runs the wrong way for its nesting
+        (counter-clockwise around what is kept, clockwise around holes).
+        """
         geo = None
         for q in quilts:
             if not q.vertex:
@@ -126,6 +132,11 @@ class Region:
                     p[0], p[-1] = uv[0], uv[-1]
                     pts.append(p)
             if pts:
+                for a, b in zip(pts[:-1], pts[1:]):
+                    if not _joins(a[-1], b[0]):
+                        return 31
+                if not _joins(pts[-1][-1], pts[0][0]):
+                    return 31
                 self.loops.append(np.vstack(pts).astype(np.float64))
         segs = []
         for p in self.loops:
@@ -136,6 +147,15 @@ class Region:
         self.seg = self.seg[keep]
         self.lo = self.seg.min(axis=1)
         self.hi = self.seg.max(axis=1)
+        # Orientation against nesting depth (libGLU: "intersecting or misoriented").
+        for i, p in enumerate(self.loops):
+            area = 0.5 * np.sum(p[:-1, 0] * p[1:, 1] - p[1:, 0] * p[:-1, 1]
+                                + (p[-1, 0] * p[0, 1] - p[0, 0] * p[-1, 1]))
+            others = [q for j, q in enumerate(self.loops) if j != i]
+            depth = sum(_inside(p[0], q) for q in others)
+            if area == 0 or (area > 0) != (depth % 2 == 0):
+                return 28
+        return 0
 
     # --- point and cell classification ------------------------------------------------
 
@@ -287,6 +307,24 @@ class Region:
             if c is not None:
                 ops.append(("line", np.asarray(c, f32)))
         backend.ops(ops)
+
+
+def _joins(p, q) -> bool:
+    """Two trim curve ends meet (libGLU joins them; else "unconnected trim curves")."""
+    p = np.asarray(p, np.float64)[:2]
+    q = np.asarray(q, np.float64)[:2]
+    return bool(np.all(np.abs(p - q) <= 1e-5 * max(1.0, float(np.abs(p).max()))))
+
+
+def _inside(pt, loop) -> bool:
+    """Even-odd test of a point against one closed loop."""
+    x, y = pt
+    a = loop
+    b = np.roll(loop, -1, axis=0)
+    cond = (a[:, 1] > y) != (b[:, 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xs = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return bool(np.count_nonzero(cond & (xs > x)) % 2)
 
 
 def _clip(seg, u0, u1, v0, v1):
