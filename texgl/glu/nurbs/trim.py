@@ -28,6 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import sampling as S
+from .polyclip import triangulate_square
 from .render import load_cell, cell_rates, Cell
 
 f32 = np.float32
@@ -245,8 +246,24 @@ class Region:
         cv = (vs[:-1] + vs[1:]) / 2
         centre = np.stack(np.broadcast_arrays(cu[None, :], cv[:, None]), axis=-1).reshape(-1, 2)
         inside = (self.winding(centre) > 0).reshape(nv - 1, nu - 1)
+        # The cell's sampled sides (its neighbours' edges too): vertices on the
+        # outer squares' edges.
+        side_pts = np.vstack([np.asarray(cell.sides[k], np.float64)
+                              for k in ("bottom", "right", "top", "left")])
+        extras = {}
+        for p in side_pts:
+            on_u = p[1] in (t0, t1)
+            if on_u and not np.any(us == p[0]):
+                i = min(max(int(np.searchsorted(us, p[0])) - 1, 0), nu - 2)
+                extras.setdefault((0 if p[1] == t0 else nv - 2, i), []).append(p)
+            elif not on_u and p[0] in (s0, s1) and not np.any(vs == p[1]):
+                j = min(max(int(np.searchsorted(vs, p[1])) - 1, 0), nv - 2)
+                extras.setdefault((j, 0 if p[0] == s0 else nu - 2), []).append(p)
+        special = crossed.copy()
+        for (j, i) in extras:
+            special[j, i] = True
         tris = []
-        jj, ii = np.nonzero(inside & ~crossed)
+        jj, ii = np.nonzero(inside & ~special)
         if jj.size:
             a = np.stack([us[ii], vs[jj]], -1)
             b = np.stack([us[ii], vs[jj + 1]], -1)
@@ -255,11 +272,28 @@ class Region:
             # the two triangles of libGLU's interior grids (glMapGrid2 runs v from
             # high to low): (b, a, d), (d, a, c), counter-clockwise in (u, v)
             tris.append(np.stack([b, a, d, d, a, c], axis=1).reshape(-1, 2))
-        for j, i in zip(*np.nonzero(crossed)):
-            tris.append(self._square(us[i], us[i + 1], vs[j], vs[j + 1], idx))
+        for j, i in zip(*np.nonzero(special)):
+            if not crossed[j, i] and not inside[j, i]:
+                continue
+            try:
+                t = triangulate_square(self.loops, self.winding, us[i], us[i + 1], vs[j], vs[j + 1],
+                                       extras.get((j, i), ()))
+                area = float(np.sum(np.abs(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])))) / 2
+                if not np.isclose(area, self._region_area(us[i], us[i + 1], vs[j], vs[j + 1]),
+                                  rtol=1e-6, atol=1e-12 * (us[1] - us[0]) * (vs[1] - vs[0])):
+                    raise ValueError("area mismatch")
+                tris.append(t.reshape(-1, 2))
+            except ValueError:
+                # polygons the pieces do not form (degenerate trims): trapezoids
+                tris.append(self._square(us[i], us[i + 1], vs[j], vs[j + 1], idx))
         tris = [t for t in tris if t.size]
         if tris:
             ops.append(("tris", np.vstack(tris).astype(f32)))
+
+    def _region_area(self, u0, u1, v0, v1) -> float:
+        """Area of the region inside a square (the trapezoids' area), to check a triangulation."""
+        t = self._square(u0, u1, v0, v1, self._touching(u0, u1, v0, v1)).reshape(-1, 3, 2)
+        return float(np.sum(np.abs(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])))) / 2
 
     def _square(self, u0, u1, v0, v1, idx) -> np.ndarray:
         pieces = []
