@@ -278,7 +278,7 @@ class Region:
             try:
                 t = triangulate_square(self.loops, self.winding, us[i], us[i + 1], vs[j], vs[j + 1],
                                        extras.get((j, i), ()))
-                area = float(np.sum(np.abs(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])))) / 2
+                area = _tri_area(t)
                 if not np.isclose(area, self._region_area(us[i], us[i + 1], vs[j], vs[j + 1]),
                                   rtol=1e-6, atol=1e-12 * (us[1] - us[0]) * (vs[1] - vs[0])):
                     raise ValueError("area mismatch")
@@ -293,7 +293,7 @@ class Region:
     def _region_area(self, u0, u1, v0, v1) -> float:
         """Area of the region inside a square (the trapezoids' area), to check a triangulation."""
         t = self._square(u0, u1, v0, v1, self._touching(u0, u1, v0, v1)).reshape(-1, 3, 2)
-        return float(np.sum(np.abs(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])))) / 2
+        return _tri_area(t)
 
     def _square(self, u0, u1, v0, v1, idx) -> np.ndarray:
         pieces = []
@@ -341,6 +341,13 @@ class Region:
             if c is not None:
                 ops.append(("line", np.asarray(c, f32)))
         backend.ops(ops)
+
+
+def _tri_area(t: np.ndarray) -> float:
+    """Total area of triangles (k, 3, 2)."""
+    e1 = t[:, 1] - t[:, 0]
+    e2 = t[:, 2] - t[:, 0]
+    return float(np.sum(np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]))) / 2
 
 
 def _joins(p, q) -> bool:
