@@ -328,3 +328,32 @@ def test_unconnected_trim_curves_are_error_31(ctx):
     GLU.gluEndTrim(nurb)
     GLU.gluEndSurface(nurb)
     assert seen == [GLU.GLU_NURBS_ERROR31]
+
+
+def _region(loops):
+    from texgl.glu.nurbs.trim import Region
+    r = Region([[("pwl", np.asarray(p, np.float32))] for p in loops])
+    assert r.prepare([], None, [0, 1], [0, 1]) == 0
+    return r
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_crossed_squares_are_covered_exactly_by_their_triangles(seed):
+    """polyclip: the triangles of a square cover the region inside it (area, centroids)."""
+    from texgl.glu.nurbs.polyclip import triangulate_square
+    rng = np.random.default_rng(seed)
+    n = 9
+    ang = -np.sort(rng.uniform(0, 2 * np.pi, n))                 # clockwise hole
+    rad = rng.uniform(0.15, 0.3, n)
+    hole = np.stack([0.5 + rad * np.cos(ang), 0.5 + rad * np.sin(ang)], -1)
+    outer = [[0.05, 0.05], [0.95, 0.05], [0.95, 0.95], [0.05, 0.95], [0.05, 0.05]]
+    r = _region([outer, np.vstack([hole, hole[:1]])])
+    for u0 in np.linspace(0, 0.9, 4):
+        for v0 in np.linspace(0, 0.9, 4):
+            u1, v1 = u0 + 0.3, v0 + 0.3
+            t = triangulate_square(r.loops, r.winding, u0, u1, v0, v1)
+            e1, e2 = t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]
+            area = np.sum(np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])) / 2
+            assert area == pytest.approx(r._region_area(u0, u1, v0, v1), rel=1e-6, abs=1e-9)
+            if len(t):
+                assert (r.winding(t.mean(axis=1)) > 0).all()

@@ -296,12 +296,15 @@ class Region:
         return _tri_area(t)
 
     def _square(self, u0, u1, v0, v1, idx) -> np.ndarray:
-        pieces = []
+        pieces, xs = [], {u0, u1}
         for k in idx:
             c = _clip(self.seg[k], u0, u1, v0, v1)
-            if c is not None and c[0][0] != c[1][0]:
+            if c is None:
+                continue
+            xs.update(p[0] for p in c if u0 < p[0] < u1)     # vertical edges bound slabs
+            if c[0][0] != c[1][0]:
                 pieces.append(c)
-        xs = sorted(set([u0, u1] + [p[0] for c in pieces for p in c if u0 < p[0] < u1]))
+        xs = sorted(xs)
         out = []
         for xa, xb in zip(xs[:-1], xs[1:]):
             if xb - xa <= 1e-12:
