@@ -189,6 +189,10 @@ class CallbackBackend:
         vals = {}
         for kind, (lo, hi, pts, rational) in self.maps.items():
             if kind == "index":
+                import warnings
+                warnings.warn("texgl does not implement GL_MAP*_INDEX maps in GLU_NURBS_TESSELLATOR "
+                              "mode (colour index); the map is not reported", RuntimeWarning,
+                              stacklevel=2)
                 continue
             if v is None:
                 x = E.bezier_curve(pts, (np.asarray(u, f32) - lo[0]) / (hi[0] - lo[0]))
