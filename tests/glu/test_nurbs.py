@@ -357,3 +357,13 @@ def test_crossed_squares_are_covered_exactly_by_their_triangles(seed):
             assert area == pytest.approx(r._region_area(u0, u1, v0, v1), rel=1e-6, abs=1e-9)
             if len(t):
                 assert (r.winding(t.mean(axis=1)) > 0).all()
+
+
+def test_a_rejected_call_leaves_the_renderer_as_it_was(ctx):
+    nurb = GLU.gluNewNurbsRenderer()
+    with pytest.raises(ValueError):
+        GLU.gluNurbsSurface(nurb, [0, 0, 1, 1], [0, 0, 1, 1], np.zeros((2, 2, 2)), GL.GL_MAP2_VERTEX_3)
+    assert nurb.in_surface == 0 and not nurb.quilts
+    with pytest.raises(ValueError):
+        GLU.gluNurbsCurve(nurb, [0, 0, 1, 1], np.zeros((2, 2)), GL.GL_MAP1_VERTEX_3)
+    assert nurb.in_curve == 0 and not nurb.quilts

@@ -505,12 +505,12 @@ def gluNurbsCurve(nurb, *args):
     if spec is None:
         r.valid = False
         return r._error(35)
-    implicit = not r.in_curve
-    if implicit:
-        gluBeginCurve(r)
     ncoords, rational, vertex = spec
     if ctl.shape[1] < ncoords:
         raise ArgumentValueError(op, "control", control, f"points of {ncoords} coordinates")
+    implicit = not r.in_curve
+    if implicit:
+        gluBeginCurve(r)
     kn32 = _knots(op, r, kn, order)
     if kn32 is None:
         r.valid = False
@@ -608,12 +608,12 @@ def gluNurbsSurface(nurb, *args):
     if spec is None:
         r.valid = False
         return r._error(35)
-    implicit = not r.in_surface
-    if implicit:
-        gluBeginSurface(r)
     ncoords, rational, vertex = spec
     if ctl.shape[2] < ncoords:
         raise ArgumentValueError(op, "control", control, f"points of {ncoords} coordinates")
+    implicit = not r.in_surface
+    if implicit:
+        gluBeginSurface(r)
     s32 = _knots(op, r, skn, so)
     t32 = _knots(op, r, tkn, to) if s32 is not None else None
     if s32 is None or t32 is None:
