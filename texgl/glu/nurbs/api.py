@@ -562,7 +562,10 @@ def gluEndSurface(nurb):
     if not any(q.vertex for q in quilts):
         return r._error(8)
     region = Region(trims) if trims else None
-    rates = r.domain_rates if r.mapdesc.method == S.N_DOMAINDISTANCE and r.domain_distance else None
+    # libGLU's untrimmed shortcut keys on a flag that GLU_DOMAIN_DISTANCE sets and no
+    # other sampling method clears (glinterface.cc set_is_domain_distance_sampling):
+    # reproduced as it is.
+    rates = r.domain_rates if r.domain_distance else None
     err = R.draw_surface(quilts, r.mapdesc, r.display, rates, _backend(r), region)
     if err:
         r._error(err)
