@@ -310,3 +310,20 @@ def nurbs_tessellator_callbacks(GL, GLU):
 def nurbs_trimmed_outline_patch(GL, GLU):
     """GLU_OUTLINE_PATCH of the trimmed surface: cell edges and trim curves as coloured lines."""
     _outline(GL, GLU, GLU.GLU_OUTLINE_PATCH, trimmed=True)
+
+
+@scene(W, H, tags=("glu", "nurbs", "surface", "sampling"))
+def nurbs_sampling_method_switch(GL, GLU):
+    """GLU_DOMAIN_DISTANCE then GLU_PATH_LENGTH: libGLU keeps its untrimmed domain-distance grid."""
+    _light(GL)
+    _view(GL, GLU)
+    GL.glEnable(GL.GL_AUTO_NORMAL)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_METHOD, GLU.GLU_DOMAIN_DISTANCE)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_U_STEP, 5.0)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_V_STEP, 9.0)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_METHOD, GLU.GLU_PATH_LENGTH)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 4.0)
+    GLU.gluBeginSurface(nurb)
+    _surface(GL, GLU, nurb, _hills(5))
+    GLU.gluEndSurface(nurb)
