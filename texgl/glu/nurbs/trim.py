@@ -13,14 +13,25 @@ given; a NURBS trim curve is cut into Bezier arcs and each arc sampled at
 The region kept is where the loops' winding number is positive: loops run
 counter-clockwise around what is kept and clockwise around holes (the GLU
 convention).  Cells no loop crosses are drawn whole by libGLU's rectangle
-path (texgl/glu/nurbs/slicer.py); a cell a loop crosses is covered by
-texgl's own triangulation: a grid of libGLU's interior step sizes, whole
-grid squares as two triangles each, and the squares a loop crosses cut
-into trapezoids between the loop's edges (exact for the sampled loops).
-**Deliberate deviation:** libGLU cuts such cells into monotone polygons and
-fills them with nurbtess/sampleMonoPoly.cc; the covered parameter region is
-the same, its triangles differ, which shows as small shading differences
-near trim curves on lit, curved surfaces.
+path (texgl/glu/nurbs/slicer.py) -- those whose only contact with a loop
+is a gluPwlCurve along their border keep that curve's own vertices on that
+side, as libGLU does (it never resamples a piecewise-linear trim); a cell a
+loop crosses is covered by texgl's own triangulation: a grid of libGLU's
+interior line counts (``Slicer::slice_new``), whole grid squares as the two
+triangles libGLU's glEvalMesh2 blocks make, and the squares a loop crosses
+(and those on the cell's border, which get the cell's sampled sides as
+vertices) triangulated from their corners, the loops' crossing points and
+vertices (texgl/glu/nurbs/polyclip.py; trapezoids between the loops' edges
+as the fallback for pieces that do not form polygons).
+
+**Deliberate deviation:** libGLU cuts such cells into monotone polygons at
+the loops' irregular vertices (subdivider.cc ``findIrregularS/T``,
+``monosplitInS/T``), gives each piece a grid over its own bounding box and
+fills it with nurbtess/sampleMonoPoly.cc.  The covered parameter region is
+the same; the triangles inside differ, which shows as small shading
+differences next to trim curves on lit, curved surfaces (nurbs_surface_trimmed:
+0.09 % of pixels; PyOpenGL-Demo's proesch/nurbs/nurbs.py, whose coarse
+tessellation is magnified on screen: 0.42 %, the bar being 0.5 %).
 """
 
 from __future__ import annotations
