@@ -204,6 +204,22 @@ def _ear_clip(poly):
 def triangulate_square(loops, winding, u0, u1, v0, v1, extra=()):
     """Triangles (k, 3, 2) covering the square [u0, u1] x [v0, v1] inside the loops.
 
+    See :func:`region_polygons` for the parameters.
+    """
+    polys, holes = region_polygons(loops, winding, u0, u1, v0, v1, extra)
+    tris = []
+    for poly in polys:
+        if len(poly) < 3 or _area(poly) <= 0:
+            continue
+        for h in [h for h in holes if _inside(h[0], poly)]:
+            poly = _bridge(poly, h)
+        tris += _ear_clip(poly)
+    return np.array(tris, float).reshape(-1, 3, 2)
+
+
+def region_polygons(loops, winding, u0, u1, v0, v1, extra=()):
+    """The region inside the rectangle [u0, u1] x [v0, v1] as polygons.
+
     Parameters
     ----------
     loops : list of numpy.ndarray
@@ -213,6 +229,11 @@ def triangulate_square(loops, winding, u0, u1, v0, v1, extra=()):
     extra : sequence of (u, v)
         More vertices on the square's edges (a cell's sampled sides), kept
         where the region's boundary runs along those edges.
+
+    Returns
+    -------
+    polys, holes : list of numpy.ndarray
+        Counter-clockwise outer boundaries and clockwise holes wholly inside.
 
     Raises
     ------
@@ -262,11 +283,4 @@ def triangulate_square(loops, winding, u0, u1, v0, v1, extra=()):
         if len(r) < 3:
             continue
         (polys if _area(r) > 0 else holes).append(r)
-    tris = []
-    for poly in polys:
-        if len(poly) < 3 or _area(poly) <= 0:
-            continue
-        for h in [h for h in holes if _inside(h[0], poly)]:
-            poly = _bridge(poly, h)
-        tris += _ear_clip(poly)
-    return np.array(tris, float).reshape(-1, 3, 2)
+    return polys, holes
