@@ -15,23 +15,29 @@ counter-clockwise around what is kept and clockwise around holes (the GLU
 convention).  Cells no loop crosses are drawn whole by libGLU's rectangle
 path (texgl/glu/nurbs/slicer.py) -- those whose only contact with a loop
 is a gluPwlCurve along their border keep that curve's own vertices on that
-side, as libGLU does (it never resamples a piecewise-linear trim); a cell a
-loop crosses is covered by texgl's own triangulation: a grid of libGLU's
-interior line counts (``Slicer::slice_new``), whole grid squares as the two
-triangles libGLU's glEvalMesh2 blocks make, and the squares a loop crosses
-(and those on the cell's border, which get the cell's sampled sides as
-vertices) triangulated from their corners, the loops' crossing points and
-vertices (texgl/glu/nurbs/polyclip.py; trapezoids between the loops' edges
-as the fallback for pieces that do not form polygons).
+side, as libGLU does (it never resamples a piecewise-linear trim).  A cell a
+loop crosses is cut as libGLU cuts it (subdivider.cc ``findIrregularS``,
+``monosplitInS``, then ``findIrregularT``, ``monosplitInT`` in each strip):
+at the s of every vertex that is a local extreme in t at a reflex turn,
+then in each strip at the t of every local extreme in s, the cut lines
+sampled at the interior step sizes where they run inside the region (the
+``pwl_right``/``pwl_top`` arcs the splits create).  Each resulting piece is
+filled over its own bounding box with ``Slicer::slice_new``'s line counts:
+a rectangle by libGLU's rectangle path, any other piece by texgl's grid
+cover -- whole grid squares as the two triangles of libGLU's glEvalMesh2
+blocks, the squares the boundary crosses triangulated from their corners,
+the crossing points and the boundary's vertices
+(texgl/glu/nurbs/polyclip.py).  Where the pieces do not come out as simple
+polygons the whole cell gets the grid cover, and trapezoids between the
+loops' edges are the last fallback.
 
-**Deliberate deviation:** libGLU cuts such cells into monotone polygons at
-the loops' irregular vertices (subdivider.cc ``findIrregularS/T``,
-``monosplitInS/T``), gives each piece a grid over its own bounding box and
-fills it with nurbtess/sampleMonoPoly.cc.  The covered parameter region is
-the same; the triangles inside differ, which shows as small shading
-differences next to trim curves on lit, curved surfaces (nurbs_surface_trimmed:
-0.09 % of pixels; PyOpenGL-Demo's proesch/nurbs/nurbs.py, whose coarse
-tessellation is magnified on screen: 0.42 %, the bar being 0.5 %).
+**Deliberate deviation:** inside a non-rectangular piece libGLU fills with
+nurbtess/sampleMonoPoly.cc (and monoTriangulation), whose triangles texgl
+does not reproduce.  The covered parameter region is the same; the
+triangles differ, which shows as small shading differences next to trim
+curves on lit, curved surfaces (PyOpenGL-Demo's proesch/nurbs/nurbs.py,
+whose coarse tessellation is magnified on screen: 0.2 % of pixels, the bar
+being 0.5 %; the nurbs_surface_trimmed scene: 0.00 %).
 """
 
 from __future__ import annotations
@@ -39,7 +45,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import sampling as S
-from .polyclip import triangulate_square
+from .polyclip import region_polygons, triangulate_square
+from . import slicer as _slicer
 from .render import load_cell, cell_rates, Cell
 
 f32 = np.float32
@@ -236,7 +243,84 @@ class Region:
 
     def slice(self, cell, du, dv, ulinear, vlinear, ops) -> None:
         """Fill the trimmed part of ``cell`` (see the module docstring)."""
+        try:
+            sub = []
+            self._slice_monotone(cell, du, dv, ulinear, vlinear, sub)
+            ops.extend(sub)
+            return
+        except ValueError:
+            pass
+        side_pts = np.vstack([np.asarray(cell.sides[k], np.float64)
+                              for k in ("bottom", "right", "top", "left")])
+        self._cover(float(cell.s0), float(cell.s1), float(cell.t0), float(cell.t1), du, dv,
+                    side_pts, ops)
+
+    def _slice_monotone(self, cell, du, dv, ulinear, vlinear, ops) -> None:
+        """libGLU's order: cut at the irregular vertices (``findIrregularS``, then
+        ``findIrregularT`` per strip), then fill each piece over its own bounding box
+        (``Slicer::slice_new``); raises ValueError where that does not apply."""
         s0, s1, t0, t1 = (float(cell.s0), float(cell.s1), float(cell.t0), float(cell.t1))
+        du, dv = abs(float(du)), abs(float(dv))
+        side_pts = np.vstack([np.asarray(cell.sides[k], np.float64)
+                              for k in ("bottom", "right", "top", "left")])
+        polys, holes = region_polygons(self.loops, self.winding, s0, s1, t0, t1,
+                                       _strictly_on(side_pts, s0, s1, t0, t1))
+        cuts = [x for x in _irregular(polys + holes, 1) if s0 < x < s1]
+        xs = [s0] + cuts + [s1]
+        for sa, sb in zip(xs[:-1], xs[1:]):
+            bpts = [p for p in side_pts if sa <= p[0] <= sb and p[1] in (t0, t1)]
+            bpts += [p for p in side_pts if p[0] in (sa, sb) and p[0] in (s0, s1)]
+            for x in (sa, sb):
+                if x not in (s0, s1):
+                    bpts += self._split_samples(0, x, t0, t1, dv)
+            spolys, sholes = region_polygons(self.loops, self.winding, sa, sb, t0, t1,
+                                             _strictly_on(bpts, sa, sb, t0, t1))
+            # (a hole whose sides lie on the strip's edges is still a ring here;
+            # its irregular vertices cut the strip as libGLU's would)
+            cuts_t = [y for y in _irregular(spolys + sholes, 0) if t0 < y < t1]
+            ys = [t0] + cuts_t + [t1]
+            for ta, tb in zip(ys[:-1], ys[1:]):
+                ppts = [p for p in bpts if ta <= p[1] <= tb]
+                for y in (ta, tb):
+                    if y not in (t0, t1):
+                        ppts += self._split_samples(1, y, sa, sb, du)
+                ppolys, pholes = region_polygons(self.loops, self.winding, sa, sb, ta, tb,
+                                                 _strictly_on(ppts, sa, sb, ta, tb))
+                if pholes and ppolys:
+                    raise ValueError("hole left in a piece")
+                for poly in ppolys:
+                    _piece(poly, du, dv, ulinear, vlinear, ops)
+
+    def _split_samples(self, axis, value, lo, hi, rate):
+        """The samples of a split line (``pwl_right``/``pwl_top`` at the step size)
+        where it runs inside the region: between consecutive loop crossings."""
+        a, b = self.seg[:, 0], self.seg[:, 1]
+        other = 1 - axis
+        den = b[:, axis] - a[:, axis]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w = (value - a[:, axis]) / den
+        hit = (den != 0) & (w >= 0) & (w <= 1)
+        cross = a[hit, other] + w[hit] * (b[hit, other] - a[hit, other])
+        stops = sorted(set([lo, hi] + [float(c) for c in cross if lo < c < hi]))
+        out = []
+        for c0, c1 in zip(stops[:-1], stops[1:]):
+            mid = np.zeros((1, 2))
+            mid[0, axis], mid[0, other] = value, 0.5 * (c0 + c1)
+            if self.winding(mid)[0] <= 0:
+                continue
+            n = max(1, 1 + int(f32(f32(c1 - c0) / f32(rate))))
+            for k in range(1, n):
+                p = np.zeros(2)
+                p[axis], p[other] = value, c0 + (c1 - c0) * k / n
+                out.append(p)
+            for c in (c0, c1):
+                p = np.zeros(2)
+                p[axis], p[other] = value, c
+                out.append(p)
+        return out
+
+    def _cover(self, s0, s1, t0, t1, du, dv, side_pts, ops) -> None:
+        """Grid cover of the region in a rectangle (texgl's fallback triangulation)."""
         w, h = s1 - s0, t1 - t0
         du, dv = abs(float(du)), abs(float(dv))
         nu = 2 if du > w else 3 + int(f32(w / du))        # slice_new's line counts
@@ -259,8 +343,6 @@ class Region:
         inside = (self.winding(centre) > 0).reshape(nv - 1, nu - 1)
         # The cell's sampled sides (its neighbours' edges too): vertices on the
         # outer squares' edges.
-        side_pts = np.vstack([np.asarray(cell.sides[k], np.float64)
-                              for k in ("bottom", "right", "top", "left")])
         extras = {}
         for p in side_pts:
             on_u = p[1] in (t0, t1)
@@ -355,6 +437,64 @@ class Region:
             if c is not None:
                 ops.append(("line", np.asarray(c, f32)))
         backend.ops(ops)
+
+
+def _strictly_on(pts, u0, u1, v0, v1):
+    """Points on the rectangle's edges other than its corners."""
+    out = []
+    for p in pts:
+        on = (p[0] in (u0, u1) and v0 <= p[1] <= v1) or (p[1] in (v0, v1) and u0 <= p[0] <= u1)
+        corner = p[0] in (u0, u1) and p[1] in (v0, v1)
+        if on and not corner:
+            out.append((float(p[0]), float(p[1])))
+    return sorted(set(out))
+
+
+def _irregular(polys, axis):
+    """``findIrregularS`` (axis 1) / ``findIrregularT`` (axis 0): the other coordinate
+    of vertices that are local extremes in ``axis`` at a reflex turn."""
+    out = set()
+    for p in polys:
+        n = len(p)
+        for i in range(n):
+            a, b, c = p[i - 1], p[i], p[(i + 1) % n]
+            if a[axis] == b[axis] == c[axis]:
+                continue
+            if (b[axis] <= a[axis] and b[axis] <= c[axis]) or (b[axis] >= a[axis] and b[axis] >= c[axis]):
+                if (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0:
+                    out.add(float(b[1 - axis]))
+    return sorted(out)
+
+
+def _piece(poly, du, dv, ulinear, vlinear, ops) -> None:
+    """``Slicer::slice_new`` for one monotone piece: a rectangle by libGLU's rectangle
+    path, anything else by texgl's grid cover over the piece's bounding box."""
+    lo, hi = poly.min(axis=0), poly.max(axis=0)
+    u0, v0 = float(lo[0]), float(lo[1])
+    u1, v1 = float(hi[0]), float(hi[1])
+    if u1 <= u0 or v1 <= v0:
+        return
+    on_box = all((p[0] in (u0, u1)) or (p[1] in (v0, v1)) for p in poly)
+    e1 = np.roll(poly, -1, axis=0)
+    area = 0.5 * float(np.sum(poly[:, 0] * e1[:, 1] - e1[:, 0] * poly[:, 1]))
+    if on_box and np.isclose(area, (u1 - u0) * (v1 - v0), rtol=1e-9):
+        def side(mask, key, reverse):
+            pts = sorted({(float(p[0]), float(p[1])) for p in poly if mask(p)}, key=key,
+                         reverse=reverse)
+            return np.asarray(pts, np.float32)
+        sides = {"bottom": side(lambda p: p[1] == v0, lambda q: q[0], False),
+                 "right": side(lambda p: p[0] == u1, lambda q: q[1], False),
+                 "top": side(lambda p: p[1] == v1, lambda q: q[0], True),
+                 "left": side(lambda p: p[0] == u0, lambda q: q[1], True)}
+        if all(len(v) >= 2 for v in sides.values()):
+            _slicer.slice_rect(sides, du, dv, ulinear, vlinear, ops)
+            return
+    sub = Region([])
+    sub.loops = [poly]
+    closed = np.vstack([poly, poly[:1]])
+    sub.seg = np.stack([closed[:-1], closed[1:]], axis=1)
+    sub.lo, sub.hi = sub.seg.min(axis=1), sub.seg.max(axis=1)
+    sub._cover(u0, u1, v0, v1, du, dv, np.zeros((0, 2)), ops)
 
 
 def _tri_area(t: np.ndarray) -> float:
