@@ -37,7 +37,13 @@ does not reproduce.  The covered parameter region is the same; the
 triangles differ, which shows as small shading differences next to trim
 curves on lit, curved surfaces (PyOpenGL-Demo's proesch/nurbs/nurbs.py,
 whose coarse tessellation is magnified on screen: 0.2 % of pixels, the bar
-being 0.5 %; the nurbs_surface_trimmed scene: 0.00 %).
+being 0.5 %; the nurbs_surface_trimmed scene: 0.00 %).  The difference is
+largest where a loop crosses a cell that also has a gluPwlCurve along its
+border: libGLU's piece has only the trim curve's vertices there (so the
+surface's edge is drawn as chords), texgl's grid cover also puts grid
+points on that edge (3.5 % of the pixels of a 96 x 96 test surface whose
+four cells each hold a hole and border the trim loop -- a case the scenes
+leave out).
 """
 
 from __future__ import annotations
