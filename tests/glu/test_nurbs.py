@@ -18,7 +18,7 @@ import pytest
 
 import texgl
 from texgl import GL, GLU
-from texgl.errors import ArgumentTypeError, GLUError
+from texgl.errors import GLUError
 from texgl.glu.nurbs import bspline, sampling
 
 

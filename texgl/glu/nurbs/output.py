@@ -81,7 +81,20 @@ def eval_primitives(kinds, counts, uv):
 
 
 class GLBackend:
-    """GLU_NURBS_RENDERER: GL evaluator calls (see the module docstring)."""
+    """GLU_NURBS_RENDERER: GL evaluator calls (see the module docstring).
+
+    The backend interface (libnurbs' Backend, internals/backend.cc) that
+    texgl/glu/nurbs/render.py drives, here and in :class:`CallbackBackend`:
+
+    * ``begin_surface(wiretris, wirequads)`` / ``end_surface()``: around one
+      surface (``bgnsurf``/``endsurf``);
+    * ``maps2([(target, s0, s1, t0, t1, points (uorder, vorder, k)), ...])``:
+      one Bezier cell's maps (``surfpts`` per map);
+    * ``ops([...])``: ``("grid", u0, u1, nu, v0, v1, nv)``, ``("mesh", umin,
+      umax, vmin, vmax)``, ``("fan" | "qstrip" | "line" | "tris", uv)``;
+    * ``begin_curve()``, ``map1(target, u0, u1, points (order, k))``,
+      ``grid1(nu, u0, u1)``, ``mesh1(from, to)``, ``end_curve()``.
+    """
 
     def __init__(self):
         self._pending = []
@@ -122,6 +135,7 @@ class GLBackend:
                 self._pending.append(op)
 
     def _flush(self):
+        """Draw the fans and strips collected so far as one evaluated batch."""
         if not self._pending:
             return
         kinds = [k for k, _ in self._pending]
@@ -152,6 +166,7 @@ class GLBackend:
 # --- GLU_NURBS_TESSELLATOR --------------------------------------------------------------
 
 def _target_kind(target: int):
+    """"vertex", "normal", "color", "index" or "texcoord" for a GL_MAP1/2_* target."""
     t = int(target)
     for kind, names in (("vertex", ("VERTEX_3", "VERTEX_4")), ("normal", ("NORMAL",)),
                         ("color", ("COLOR_4",)), ("index", ("INDEX",))):
@@ -161,7 +176,13 @@ def _target_kind(target: int):
 
 
 class CallbackBackend:
-    """GLU_NURBS_TESSELLATOR: evaluate in NumPy, report through the callbacks."""
+    """GLU_NURBS_TESSELLATOR: evaluate in NumPy, report through the callbacks.
+
+    The same interface as :class:`GLBackend`; the maps of the current cell are
+    kept by kind (vertex, normal, color, texcoord) and every primitive is
+    reported as begin(mode), per vertex normal/color/texture coordinate then
+    vertex, end.
+    """
 
     def __init__(self, nurb):
         self.nurb = nurb
@@ -186,6 +207,7 @@ class CallbackBackend:
         self._call(A.GLU_NURBS_END)
 
     def _evaluate(self, u, v=None):
+        """The current maps at (u[, v]): {kind: float32 (n, k)}, or None without a vertex map."""
         vals = {}
         for kind, (lo, hi, pts, rational) in self.maps.items():
             if kind == "index":

@@ -101,10 +101,12 @@ def _pieces(loop, u0, u1, v0, v1):
 
 
 def _area(p) -> float:
+    """Signed area of a closed polygon (counter-clockwise positive)."""
     return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
 def _inside(pt, poly) -> bool:
+    """Even-odd point-in-polygon test."""
     x, y = pt
     a, b = poly, np.roll(poly, -1, axis=0)
     cond = (a[:, 1] > y) != (b[:, 1] > y)
@@ -114,6 +116,7 @@ def _inside(pt, poly) -> bool:
 
 
 def _dedupe(p):
+    """Drop repeated consecutive points (and a closing copy of the first)."""
     keep = [0]
     for i in range(1, len(p)):
         if np.abs(p[i] - p[keep[-1]]).max() > EPS:
@@ -125,6 +128,7 @@ def _dedupe(p):
 
 
 def _cross(o, a, b) -> float:
+    """z of (a - o) x (b - o): positive for a counter-clockwise turn."""
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 

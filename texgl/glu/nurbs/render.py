@@ -198,6 +198,7 @@ def load_cell(quilts, md, a0, b0, a1, b1, backend):
 
 
 def cell_rates(cell: Cell, md) -> S.PatchRates:
+    """``Patchlist::getstepsize`` of a cell: the step sizes of all its maps combined."""
     rs, rt = f32(cell.s1 - cell.s0), f32(cell.t1 - cell.t0)
     rates = [S.patch_rates(md if q.vertex else None, sp, rs, rt) for q, sp, cp in cell.patches]
     return S.combine(rates, rs, rt)

@@ -54,6 +54,7 @@ class MapDesc:
 
     @property
     def range_sampling(self) -> bool:
+        """``Mapdesc::isRangeSampling``: a method computed from the control points."""
         return self.method in (N_PARAMETRICDISTANCE, N_PATHLENGTH, N_SURFACEAREA,
                                N_OBJECTSPACE_PARA, N_OBJECTSPACE_PATH)
 
@@ -230,6 +231,7 @@ class PatchRates:
 
 
 def _single(rng):
+    """``Patchspec::singleStep``: one step over the whole range."""
     r = abs(f32(rng))
     return r, [r, r]
 

@@ -75,10 +75,6 @@ def edge(side: str, fixed, a, b, rate) -> np.ndarray:
     return pts
 
 
-def _coords(u, v) -> np.ndarray:
-    return np.asarray([(f32(a), f32(b)) for a, b in zip(u, v)], f32).reshape(-1, 2)
-
-
 def eval_u_strip(n_upper, v_upper, upper, n_lower, v_lower, lower, out):
     """glsurfeval.cc ``evalUStrip``: fans between two rows of u values."""
     fans = []

@@ -395,6 +395,12 @@ class Region:
         return _tri_area(t)
 
     def _square(self, u0, u1, v0, v1, idx) -> np.ndarray:
+        """Trapezoids (as triangles, (3k, 2)) covering the region inside a square.
+
+        Vertical slabs at every vertex and crossing, the loops' edges sorted in
+        each and the intervals with a positive winding number filled; exact
+        but with extra vertices (the fallback, and the reference area).
+        """
         pieces, xs = [], {u0, u1}
         for k in idx:
             c = _clip(self.seg[k], u0, u1, v0, v1)
