@@ -125,7 +125,7 @@ def test_ctypes_type_names_are_pyopengls():
 def test_unimplemented_functions_raise_not_implemented_error_naming_them():
     missing = [n for module in ("GL", "GLU", "GLUT")
                for n, st in _surface.status(module).items() if st == "missing"]
-    assert "gluNewTess" in missing
+    assert "gluNewTess" not in missing
     # GLU NURBS is implemented (texgl/glu/nurbs).
     assert not [n for n in missing if "Nurbs" in n or n in (
         "gluBeginCurve", "gluEndCurve", "gluBeginSurface", "gluEndSurface", "gluBeginTrim",

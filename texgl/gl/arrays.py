@@ -9,6 +9,8 @@ same per-vertex records immediate mode produces.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from ..pipeline.modes import Primitive
@@ -38,6 +40,8 @@ _SPECS = {
     "texcoord": ((1, 2, 3, 4), (K.GL_SHORT, K.GL_INT, K.GL_FLOAT, K.GL_DOUBLE), False),
     "fog_coord": ((1,), (K.GL_FLOAT, K.GL_DOUBLE), False),
     "edge_flag": ((1,), (K.GL_UNSIGNED_BYTE,), False),
+    # Colour indices: kept for glGet / glGetPointerv; RGBA mode draws without them.
+    "index": ((1,), (K.GL_UNSIGNED_BYTE, K.GL_SHORT, K.GL_INT, K.GL_FLOAT, K.GL_DOUBLE), False),
 }
 _SPECS = {k: (s, tuple(int(t) for t in ts), n) for k, (s, ts, n) in _SPECS.items()}
 
@@ -54,10 +58,13 @@ def _decode_pointer(data, dtype, size, stride):
         if arr.dtype == object:
             raise TypeError("vertex array data must be numeric")
         if stride == 0:
-            # Like PyOpenGL: the values are converted to the GL type.
-            arr = np.ascontiguousarray(arr, dtype=dtype)
+            # Like PyOpenGL: the values are converted to the GL type (NaN and inf into
+            # an integer type as a C cast would, without NumPy's warning).
+            with np.errstate(invalid="ignore"):
+                arr = np.ascontiguousarray(arr, dtype=dtype)
             return arr.reshape(-1, size) if arr.size % size == 0 else arr.reshape(-1)[: arr.size // size * size].reshape(-1, size)
-        raw = np.ascontiguousarray(arr, dtype=dtype).view(np.uint8).reshape(-1)
+        with np.errstate(invalid="ignore"):
+            raw = np.ascontiguousarray(arr, dtype=dtype).view(np.uint8).reshape(-1)
     item = np.dtype(dtype).itemsize
     step = stride if stride else size * item
     if raw.size < size * item:
@@ -89,6 +96,7 @@ def _pointer(op, name, size, type_, stride, pointer):
         data, offset = _decode_pointer(pointer, _DTYPES[int(type_)], int(size), int(stride)), 0
     arr.size, arr.type_name, arr.stride, arr.data = int(size), int(type_), int(stride), data
     arr.buffer, arr.offset = buffer, offset
+    arr.pointer = None if buffer is not None else pointer      # for glGetPointerv
 
 
 def _offset(pointer):
@@ -141,6 +149,72 @@ def glFogCoordPointer(type, stride, pointer):
 def glEdgeFlagPointer(stride, pointer):
     _pointer("glEdgeFlagPointer", "edge_flag", 1, K.GL_UNSIGNED_BYTE, stride, pointer)
 
+
+def glIndexPointer(type, stride, pointer):
+    """The colour-index array (spec 2.8); an RGBA context draws without it."""
+    _pointer("glIndexPointer", "index", 1, type, stride, pointer)
+
+
+def glIndexPointerEXT(type, stride, count, pointer):
+    """EXT_vertex_array's form of glIndexPointer (``count`` is not used, as in Mesa)."""
+    _pointer("glIndexPointerEXT", "index", 1, type, stride, pointer)
+
+
+def _address(pointer) -> int | None:
+    """The address of a client pointer argument, as PyOpenGL's glGetPointerv gives it."""
+    if pointer is None:
+        return None
+    if isinstance(pointer, np.ndarray):
+        return pointer.ctypes.data
+    if isinstance(pointer, ctypes.Array):
+        return ctypes.addressof(pointer)
+    if isinstance(pointer, ctypes.c_void_p):
+        return pointer.value
+    if isinstance(pointer, int):
+        return pointer or None
+    return None
+
+
+def glGetPointerv(pname):
+    """A vertex array's pointer, or the selection / feedback buffer (spec 6.1.11).
+
+    Returns the address (an int) of the array the pointer was set from when
+    it was a numpy or ctypes array; with a buffer object bound when the
+    pointer was set, the byte offset; None for a pointer never set.  For
+    other argument forms (lists, bytes), which texgl copies, the address of
+    texgl's copy.
+    """
+    op = "glGetPointerv"
+    if not C.outside_begin_end(op, (pname,)):
+        return None
+    st = C.current().state
+    key = int(pname)
+    if key == int(K.GL_SELECTION_BUFFER_POINTER):
+        return _address(st.selection.select_buffer)
+    if key == int(K.GL_FEEDBACK_BUFFER_POINTER):
+        return _address(st.selection.feedback_buffer)
+    get = _POINTER_PNAMES.get(key)
+    if get is None:
+        return C.invalid_enum(op, pname)
+    arr = get(st.arrays)
+    if arr.buffer is not None:
+        return arr.offset
+    got = _address(getattr(arr, "pointer", None))
+    if got is None and arr.data is not None:
+        got = arr.data.ctypes.data
+    return got
+
+
+_POINTER_PNAMES = {
+    int(K.GL_VERTEX_ARRAY_POINTER): lambda a: a.vertex,
+    int(K.GL_NORMAL_ARRAY_POINTER): lambda a: a.normal,
+    int(K.GL_COLOR_ARRAY_POINTER): lambda a: a.color,
+    int(K.GL_SECONDARY_COLOR_ARRAY_POINTER): lambda a: a.secondary_color,
+    int(K.GL_INDEX_ARRAY_POINTER): lambda a: a.index,
+    int(K.GL_TEXTURE_COORD_ARRAY_POINTER): lambda a: a.texcoord[a.client_active_texture],
+    int(K.GL_FOG_COORD_ARRAY_POINTER): lambda a: a.fog_coord,
+    int(K.GL_EDGE_FLAG_ARRAY_POINTER): lambda a: a.edge_flag,
+}
 
 glSecondaryColorPointerEXT = glSecondaryColorPointer
 glFogCoordPointerEXT = glFogCoordPointer
@@ -293,9 +367,30 @@ def _draw(op, args, mode, indices):
     if not st.arrays.vertex.enabled or _array_data(st.arrays.vertex) is None:
         return  # spec 2.8: nothing is drawn without the vertex array
     got = gather(st, indices)
-    if got is None:
+    edges = _edge_flags(st, indices)
+    if got is None or edges is False:
         return C.invalid_operation(op, *args, hint="index beyond the end of an enabled array")
-    state_draw.draw(ctx, prim, *got)
+    state_draw.draw(ctx, prim, *got, edges)
+
+
+def _edge_flags(st, indices):
+    """The drawn vertices' edge flags (spec 2.6.2, 2.8): from GL_EDGE_FLAG_ARRAY when it
+    is enabled, else the current flag; None when all are boundary, False when an
+    index is past the array's end."""
+    arr = st.arrays.edge_flag
+    if isinstance(indices, slice):
+        indices = np.arange(indices.start or 0, indices.stop, dtype=np.int64)
+    if arr.enabled:
+        data = _array_data(arr)
+        if data is not None:
+            idx = np.asarray(indices, np.int64)
+            if idx.size and int(idx.max()) >= data.shape[0]:
+                return False
+            flags = data.reshape(data.shape[0], -1)[idx, 0] != 0
+            return None if flags.all() else flags
+    if st.current.edge_flag:
+        return None
+    return np.zeros(len(indices), np.bool_)
 
 
 def glDrawArrays(mode, first, count):
@@ -413,7 +508,8 @@ for _args in (("VERTEX", lambda a: a.vertex), ("COLOR", lambda a: a.color),
               ("TEXTURE_COORD", lambda a: a.texcoord[a.client_active_texture]),
               ("SECONDARY_COLOR", lambda a: a.secondary_color),
               ("FOG_COORD", lambda a: a.fog_coord, False),
-              ("EDGE_FLAG", lambda a: a.edge_flag, False, False)):
+              ("EDGE_FLAG", lambda a: a.edge_flag, False, False),
+              ("INDEX", lambda a: a.index, False)):
     getters(_array_getters(*_args))
 
 getters({K.GL_CLIENT_ACTIVE_TEXTURE: lambda st: int(K.GL_TEXTURE0) + st.arrays.client_active_texture})

@@ -17,8 +17,9 @@ follows the spec except where noted:
   check of a too-small pixel buffer object);
 * a level too large for the maximum texture size at that level is
   INVALID_VALUE (Mesa: OUT_OF_MEMORY when the proxy test fails);
-* COLOR_INDEX client data is INVALID_ENUM (Mesa accepts it and maps the
-  indices through the pixel maps; texgl has no pixel maps: deviation).
+* COLOR_INDEX client data is turned into RGBA by INDEX_SHIFT, INDEX_OFFSET
+  and the I_TO_R .. I_TO_A maps, with no RGBA scale, bias or MAP_COLOR (Mesa's
+  unpacking of colour indices, measured on softpipe).
 
 Border texels are dropped, as Mesa does (``StripTextureBorder``): an image
 given with border 1 is stored without its outer texels and reports border
@@ -298,6 +299,9 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     store = pixel_stores(st).unpack
     if data is None:
         rgba = np.zeros((d, h, w, 4), np.float32)
+    elif fmt == PixelFormat.COLOR_INDEX:
+        idx = PT.unpack_indices(data, ptype, w, h, d, store)
+        rgba = PT.index_to_rgba(idx, C.current().state.pixel_transfer, shift_and_offset=True)
     elif fmt == PixelFormat.DEPTH_COMPONENT:
         comps = PT.unpack_pixels(data, fmt, ptype, w, h, d, store)
         rgba = np.zeros((d, h, w, 4), np.float32)
@@ -314,6 +318,14 @@ def _unpack_image(st, data, fmt_enum, fmt, ptype, w, h, d, texfmt: TexFormat):
     return store_texels(rgba, texfmt)
 
 
+def _warn_not_compressed(op: str) -> None:
+    import warnings
+    warnings.warn(f"{op}: texgl stores an image given uncompressed with an S3TC internal "
+                  "format uncompressed (Mesa encodes it, losing detail texgl keeps); "
+                  "glCompressedTexImage2D takes S3TC blocks as they are", RuntimeWarning,
+                  stacklevel=4)
+
+
 def _strip_border(texels: np.ndarray, border: int, dims: int) -> np.ndarray:
     """Drop border texels like Mesa's StripTextureBorder (REFERENCE.md)."""
     if not border:
@@ -328,9 +340,6 @@ def _format_compatible(op, args, fmt: PixelFormat, texfmt: TexFormat) -> bool:
     """Client format vs internal format (spec 3.8.1: depth only with depth)."""
     if fmt in (PixelFormat.STENCIL_INDEX,):
         C.invalid_operation(op, *args, hint="stencil data cannot define a texture")
-        return False
-    if fmt == PixelFormat.COLOR_INDEX:
-        C.invalid_enum(op, *args, hint="COLOR_INDEX texture data is not supported by texgl")
         return False
     is_depth_tex = texfmt.base == BaseFormat.DEPTH_COMPONENT
     if is_depth_tex != (fmt == PixelFormat.DEPTH_COMPONENT):
@@ -394,6 +403,8 @@ def _tex_image(op, args, dims, targets, target, level, internalformat, w, h, d, 
         return C.invalid_value(op, *args, hint="internal format not accepted")
     if not _format_compatible(op, args, fmt, texfmt):
         return
+    if "S3TC" in texfmt.name and not proxy:
+        _warn_not_compressed(op)
     if int(format) != ABGR:
         texfmt = choose_matching(texfmt, fmt.name, ptype.name)
     ts = st.texture
@@ -500,6 +511,9 @@ def _tex_sub_image(op, args, dims, targets, target, level, offsets, sizes, forma
         return
     if not _format_compatible(op, args, fmt, img.fmt):
         return
+    if img.compressed is not None:
+        return C.invalid_operation(op, *args, hint="texgl does not encode S3TC: replace blocks "
+                                   "of a compressed image with glCompressedTexSubImage2D")
     w, h, d = sizes
     data = _client_data(op, args, st, pixels, fmt, ptype, w, h, d)
     if data is False:
@@ -764,12 +778,10 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     if fmt == PixelFormat.DEPTH_COMPONENT:
         comps = np.ascontiguousarray(img.texels[..., 0:1])
     else:
+        # No pixel transfer: Mesa's glGetTexImage applies neither scale/bias nor
+        # MAP_COLOR (measured on softpipe), though spec 6.1.4 routes it through
+        # glReadPixels' transfer.
         rgba = texels_for_readback(img.texels, img.base)
-        pt = C.current().state.pixel_transfer
-        if not pt.identity_color:
-            rgba = PT.transfer_rgba(rgba, pt)
-            if ptype not in (PixelType.FLOAT, PixelType.DOUBLE):
-                rgba = np.clip(rgba, 0.0, 1.0)
         if int(format) == ABGR:
             rgba = rgba[..., ::-1]
         comps = PT.from_rgba(rgba, fmt, luminance="red")
@@ -999,7 +1011,8 @@ _LEVEL_PNAMES = {int(K.GL_TEXTURE_WIDTH), int(K.GL_TEXTURE_HEIGHT), int(K.GL_TEX
 
 def _level_value(img: TextureImage | None, p: int):
     if p == int(K.GL_TEXTURE_COMPRESSED_IMAGE_SIZE):
-        return None
+        # INVALID_OPERATION (None) for an image that is not compressed (spec 6.1.3).
+        return None if img is None or img.compressed is None else int(img.compressed.size)
     if img is None:
         # Mesa: an undefined image reports zeros and internal format GL_RGBA.
         return int(K.GL_RGBA) if p == int(K.GL_TEXTURE_INTERNAL_FORMAT) else 0
@@ -1012,7 +1025,7 @@ def _level_value(img: TextureImage | None, p: int):
         int(K.GL_TEXTURE_BLUE_SIZE): f.blue, int(K.GL_TEXTURE_ALPHA_SIZE): f.alpha,
         int(K.GL_TEXTURE_LUMINANCE_SIZE): f.luminance,
         int(K.GL_TEXTURE_INTENSITY_SIZE): f.intensity, int(K.GL_TEXTURE_DEPTH_SIZE): f.depth,
-        int(K.GL_TEXTURE_COMPRESSED): 0,
+        int(K.GL_TEXTURE_COMPRESSED): int(img.compressed is not None),
     }[p]
 
 

@@ -35,6 +35,7 @@ def fragment_ops_params(st) -> FragmentOpsParams:
                           tuple(fr.blend_color)) if fr.blend else None,
         color_mask=_written_channels(fr),
         logic_op=fr.logic_op if fr.color_logic_op else None,
+        query_slot=fr.query_slot,
     )
 
 
@@ -101,6 +102,10 @@ def _build_params(ctx) -> pipeline_draw.DrawParams:
         polygon_mode=(ra.polygon_mode[Face.FRONT], ra.polygon_mode[Face.BACK]),
         point_size=ra.point_size,
         line_width=ra.line_width,
+        # GL_POINT_SMOOTH does nothing to point sprites (Mesa's state tracker turns
+        # smoothing off for them).
+        point_smooth=bool(ra.point_smooth) and not ra.point_sprite,
+        line_smooth=bool(ra.line_smooth),
         units=units,
         fog=fog,
         clip_planes=np.array(planes) if planes else None,
@@ -270,25 +275,29 @@ def draw_runs(ctx, runs, positions: np.ndarray, records: np.ndarray) -> None:
                   _wide_enough(records[rows], params), params)
 
 
-def draw(ctx, mode, positions: np.ndarray, records: np.ndarray) -> None:
+def draw(ctx, mode, positions: np.ndarray, records: np.ndarray, edges=None) -> None:
     """Draw a batch: ``positions`` float64 (n, 4), ``records`` float32 (n, w): the
-    VertexRecord columns up to the last texture unit given (at least unit 0)."""
+    VertexRecord columns up to the last texture unit given (at least unit 0);
+    ``edges`` the vertices' edge flags (bool (n,)), None when all are boundary."""
     n = positions.shape[0]
     if n == 0:
         return
     params = draw_params(ctx)
     modes, starts = _one_segment(int(mode), n)
+    edges = pipeline_draw.NO_EDGE_FLAGS if edges is None else np.ascontiguousarray(edges, np.bool_)
     _dispatch(ctx, _KIND.get(mode, 2), modes, starts, np.ascontiguousarray(positions, np.float64),
-              _wide_enough(records, params), params)
+              _wide_enough(records, params), params, edges)
 
 
-def _dispatch(ctx, kind, modes, starts, positions, records, params) -> None:
+def _dispatch(ctx, kind, modes, starts, positions, records, params,
+              edges=pipeline_draw.NO_EDGE_FLAGS) -> None:
     """Rasterize the batch, or in GL_SELECT / GL_FEEDBACK mode report its primitives."""
     if ctx.state.selection.mode != "render":
         from ..gl import selection
-        selection.draw_batch(ctx, kind, modes, starts, positions, records, params)
+        selection.draw_batch(ctx, kind, modes, starts, positions, records, params, edges)
         return
-    pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts, positions, records, params)
+    pipeline_draw.draw_batch(ctx.framebuffer, kind, modes, starts, positions, records, params,
+                             edges)
 
 
 _SEGMENTS: dict = {}

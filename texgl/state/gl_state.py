@@ -35,7 +35,6 @@ class TransformState(Versioned):
         self.matrix_mode = "modelview"          # 'modelview' | 'projection' | 'texture' | 'color'
         self.modelview = MatrixStack(limits.MAX_MODELVIEW_STACK_DEPTH)
         self.projection = MatrixStack(limits.MAX_PROJECTION_STACK_DEPTH)
-        self.color = MatrixStack(10)
         self.viewport = (0, 0, int(width), int(height))
         self.depth_range = (0.0, 1.0)
         self.normalize = False
@@ -57,6 +56,7 @@ class CurrentState:
         self.secondary_color = (0.0, 0.0, 0.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
         self.fog_coord = 0.0
+        self.index = 1.0                 # the current colour index (unused in RGBA mode)
         self.texcoords = [(0.0, 0.0, 0.0, 1.0) for _ in range(limits.MAX_TEXTURE_UNITS)]
         self.edge_flag = True
         self._record = None
@@ -161,6 +161,13 @@ class FragmentState(Versioned):
         self.clear_accum = (0.0, 0.0, 0.0, 0.0)     # glClearAccum (spec 4.2.3)
         self.clear_depth = 1.0
         self.clear_stencil = 0
+        # Colour-index buffer state (spec 4.2.2-4.2.3): kept and queryable; an RGBA
+        # context has no index buffer for it to act on.
+        self.clear_index = 0.0
+        self.index_mask = 0xFFFFFFFF
+        # The scene slot of the active occlusion query (texgl.gl.queries), or -1:
+        # draws count their passing samples into it.  Not attribute state.
+        self.query_slot = -1
         self.draw_buffer = 0x0404            # GL_FRONT (single-buffered offscreen context)
         self.read_buffer = 0x0404
 
@@ -193,14 +200,18 @@ class ClientArray:
         # the byte offset into it; the data is decoded at draw time.
         self.buffer = None
         self.offset = 0
+        self.pointer = None       # the client argument, for glGetPointerv
 
     def snapshot(self):
         return (self.enabled, self.size, self.type_name, self.stride, self.data,
-                self.buffer, self.offset)
+                self.buffer, self.offset, self.pointer)
 
     def restore(self, snap):
+        """Set from :meth:`snapshot`, or from a 7-tuple without the pointer (a
+        display list's captured array, whose pointer stays unset)."""
         (self.enabled, self.size, self.type_name, self.stride, self.data,
-         self.buffer, self.offset) = snap
+         self.buffer, self.offset) = snap[:7]
+        self.pointer = snap[7] if len(snap) > 7 else None
 
 
 class ClientArrays:
@@ -280,6 +291,19 @@ class SelectionState:
         self.feedback_overflow = False
 
 
+class MultisampleState:
+    """glSampleCoverage (spec 3.2.1, 4.1.3).
+
+    texgl's contexts have no multisample buffer (GL_SAMPLE_BUFFERS is 0, as on
+    Mesa's OSMesa contexts), and then the spec performs no multisample
+    rasterization or coverage operations: the values are kept and queried.
+    """
+
+    def __init__(self):
+        self.coverage_value = 1.0
+        self.coverage_invert = False
+
+
 class PixelStoreState:
     """GL_PACK_* and GL_UNPACK_* (spec table 6.17) as two frozen PixelStore values."""
 
@@ -310,13 +334,29 @@ class ImmediateBatch:
     records of the batch without converting value by value.
     """
 
-    __slots__ = ("mode", "positions", "records", "width")
+    __slots__ = ("mode", "positions", "records", "width", "edge_changes")
 
-    def __init__(self, mode: Primitive):
+    def __init__(self, mode: Primitive, edge_flag: bool = True):
         self.mode = mode
         self.positions = array.array("d")
         self.records = array.array("f")
         self.width = 0
+        # glEdgeFlag between glBegin and glEnd: (vertex number, flag) from which the
+        # flag holds, starting with the flag current at glBegin (edge_flags()).
+        self.edge_changes = [(0, bool(edge_flag))]
+
+    def set_edge_flag(self, flag: bool) -> None:
+        """glEdgeFlag inside the batch: the flag of the vertices from the next one on."""
+        self.edge_changes.append((len(self), bool(flag)))
+
+    def edge_flags(self):
+        """The vertices' edge flags, bool (n,), or None when every one is a boundary."""
+        if all(f for _, f in self.edge_changes):
+            return None
+        out = np.ones(len(self), np.bool_)
+        for start, flag in self.edge_changes:
+            out[start:] = flag
+        return out
 
     def add(self, position, record) -> None:
         """Append one vertex: ``position`` 4 floats, ``record`` a VertexRecord prefix
@@ -372,6 +412,9 @@ class GLState:
         self.buffers = BufferState()
         self.raster_pos = RasterPosState()
         self.selection = SelectionState()     # glRenderMode (spec 5.2, 5.3)
+        self.multisample = MultisampleState()  # glSampleCoverage (spec 4.1.3)
+        from .queries import QueryState
+        self.queries = QueryState()           # occlusion queries (spec 4.1.7)
         self.pixel_transfer = PixelTransfer()  # glPixelTransfer, glPixelMap (spec 3.6.5)
         self.error = 0                    # first unreported GL error (spec 2.5)
         self.error_origin = None          # (call text, hint) of an error inside glBegin/glEnd

@@ -20,7 +20,9 @@ from numba import njit
 from .link import INTERNAL, KernelSignature
 from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
                          clip_triangles, line_stage, point_stage, triangle_stage)
-from .setup import PP_SPRITE, setup_lines, setup_points, setup_sprites, setup_triangles
+from .layout import AA_WORDS, SMOOTH_LINES, SMOOTH_POINTS
+from .setup import (PP_SMOOTH, PP_SPRITE, setup_lines, setup_points, setup_smooth_lines,
+                    setup_smooth_points, setup_sprites, setup_triangles)
 from .vertex import LIGHT_PASS, light_pass, vertex_stage
 
 # The stages are called through their addresses (kernels/link.py), so each
@@ -39,7 +41,7 @@ VERTEX = KernelSignature.parse("vertex stage", (
 TRIANGLES = KernelSignature.parse("triangle stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C2['float32']}, {_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, "
-    "int64)"))
+    f"int64, {_C1['boolean']})"))
 LINES = KernelSignature.parse("line stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64)"))
@@ -72,13 +74,14 @@ LINK_LIGHT = 7
 @njit(cache=True, error_model="numpy")
 def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
             model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-            rflags, planes, vp, depth_range, links):
+            rflags, planes, vp, depth_range, links, edges):
     """Vertex and primitive stages of one batch (``links``: :func:`link`).
 
     The batch is consecutive segments of one ``kind`` (0 points, 1 lines,
     2 triangles): segment i is glBegin mode ``seg_modes[i]`` over vertices
-    seg_starts[i]..seg_starts[i+1].  Returns ``(win, attrs, tris, lines, points,
-    runs)`` (kernels/primitives.py).
+    seg_starts[i]..seg_starts[i+1]; ``edges`` the vertices' edge flags (empty:
+    all boundary).  Returns ``(win, attrs, tris, lines, points, runs)``
+    (kernels/primitives.py).
     """
     clip, attrs, back = _vertex(links[LINK_VERTEX])(
         pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
@@ -90,7 +93,8 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
         return _lines(links[LINK_LINES])(seg_modes, seg_starts, clip, attrs, rflags, planes, vp,
                                         depth_range, links[LINK_CLIP_LINES])
     return _triangles(links[LINK_TRIANGLES])(seg_modes, seg_starts, clip, attrs, back, rflags,
-                                            planes, vp, depth_range, links[LINK_CLIP_TRIANGLES])
+                                            planes, vp, depth_range, links[LINK_CLIP_TRIANGLES],
+                                            edges)
 
 
 N_LINKS = 8
@@ -211,7 +215,12 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
                                    planes)
         elif kind == RUN_LINES:
             sel = lines[s0:s0 + cnt]
-            if line_width > 1.0:
+            if point_params[PP_SMOOTH] == SMOOTH_LINES:
+                sel32 = sel.astype(np.int32)
+                a, b = setup_smooth_lines(sel32, win, attrs, flat, line_width, hs, width,
+                                          kinds_code[0], state, start + n, pstart + w, kinds,
+                                          states, geoms, infos, boxes, planes)
+            elif line_width > 1.0:
                 P, pv = wide_line_quads(win, sel, line_width)
                 a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state,
                                        start + n, pstart + w, kinds, states, geoms, infos,
@@ -224,6 +233,11 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
                 a, b = setup_lines(sel32, win, attrs, flat, hs, width, kinds_code[1], state,
                                    start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                    planes)
+        elif point_params[PP_SMOOTH] == SMOOTH_POINTS:
+            sel = points[s0:s0 + cnt].astype(np.int32)
+            a, b = setup_smooth_points(sel, win, attrs, flat, point_params, hs, width,
+                                       kinds_code[0], state, start + n, pstart + w, kinds,
+                                       states, geoms, infos, boxes, planes)
         elif point_params[PP_SPRITE] != 0:
             sel = points[s0:s0 + cnt].astype(np.int32)
             a, b = setup_sprites(sel, win, attrs, flat, point_params, hs, width, kinds_code[0],
@@ -241,6 +255,8 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
 
 @njit(cache=True, error_model="numpy")
 def _needs(runs, wide, sprites):
+    """Primitives the runs set up: two triangles for each wide line and each sprite
+    (``wide`` and ``sprites`` also stand for smooth lines and points)."""
     prims = 0
     for r in range(runs.shape[0]):
         c = runs[r, 2]
@@ -254,7 +270,8 @@ def _needs(runs, wide, sprites):
 def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
          lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
          tex_mats, rflags, planes, vp, depth_range, flat, line_width, point_params, hs, width,
-         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links):
+         kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words, links,
+         edges):
     """:func:`process` then :func:`record` into the frame's arrays (``links``: :func:`link`).
 
     Returns ``(primitives, plane words)`` written, or ``(-primitives needed,
@@ -263,9 +280,10 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
     win, attrs, tris, lines, points, runs = process(
         kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f,
         lights_i, mats, model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes,
-        tex_mats, rflags, planes, vp, depth_range, links)
-    prims = _needs(runs, line_width > 1.0, point_params[PP_SPRITE] != 0)
-    words = prims * 3 * (attrs.shape[1] + 2)
+        tex_mats, rflags, planes, vp, depth_range, links, edges)
+    smooth = point_params[PP_SMOOTH] != 0
+    prims = _needs(runs, line_width > 1.0 or smooth, point_params[PP_SPRITE] != 0 or smooth)
+    words = prims * (3 * (attrs.shape[1] + 2) + (AA_WORDS if smooth else 0))
     if prims == 0:
         return 0, 0
     if start + prims > kinds.shape[0] or pstart + words > plane_words.shape[0]:

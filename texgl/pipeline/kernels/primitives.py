@@ -45,7 +45,8 @@ RF_NPLANES = 5        # all clip planes: the 6 of the view volume, then the user
 RF_OFFSET = 6         # polygon offset (spec 3.5.5) per polygon mode: bit POINT 1, LINE 2, FILL 4
 RF_STIPPLE_FACTOR = 7   # glLineStipple's factor under GL_LINE_STIPPLE, 0: off (spec 3.4.2)
 RF_STIPPLE_PATTERN = 8  # its 16-bit pattern
-RFLAGS = 9
+RF_SMOOTH_LINES = 9     # GL_LINE_SMOOTH: the stipple counts the lines' Euclidean length
+RFLAGS = 10
 
 # The depth-range array (float64 (4,)): glDepthRange's near and far, then polygon
 # offset's factor and its units already times softpipe's 2 x minimum resolvable
@@ -81,8 +82,13 @@ def triangle_count(mode, n):
 
 
 @njit(cache=True, **INTERNAL)
-def _triangles_of(mode, n, o, tris, flags, t0):
-    """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0."""
+def _triangles_of(mode, n, o, tris, flags, t0, edges):
+    """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0.
+
+    ``edges`` holds the vertices' edge flags (spec 2.6.2: a vertex flagged
+    non-boundary starts a non-boundary edge), or nothing when every edge is a
+    boundary.  They count for independent triangles, quads and polygons only:
+    every edge of a strip or fan is a boundary."""
     m = triangle_count(mode, n)
     for t in range(t0, t0 + m):
         flags[t, 0] = True
@@ -132,13 +138,20 @@ def _triangles_of(mode, n, o, tris, flags, t0):
             flags[t0 + k, 0] = True          # edge v(k+1) -> v(k+2)
             flags[t0 + k, 1] = k == m - 1    # closing edge v(n-1) -> v0
             flags[t0 + k, 2] = k == 0        # first edge v0 -> v1
+    if edges.shape[0] > 0 and (mode == P_TRIANGLES or mode == P_QUADS or mode == P_POLYGON):
+        # Edge e of each triangle starts at its corner e (for quads and polygons too).
+        for t in range(t0, t0 + m):
+            for e in range(3):
+                if not edges[tris[t, e]]:
+                    flags[t, e] = False
     return m
 
 
 @njit(cache=True)
-def assemble_triangles(modes, starts):
+def assemble_triangles(modes, starts, edges):
     """Triangles (last index provokes) and their edge flags (edge e: corner e -> e + 1)
-    of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1]."""
+    of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1].
+    ``edges``: the vertices' glEdgeFlag values, or empty for all boundary."""
     total = 0
     for i in range(modes.shape[0]):
         total += triangle_count(modes[i], starts[i + 1] - starts[i])
@@ -146,7 +159,7 @@ def assemble_triangles(modes, starts):
     flags = np.empty((total, 3), np.bool_)
     t = 0
     for i in range(modes.shape[0]):
-        t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t)
+        t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t, edges)
     return tris, flags
 
 
@@ -468,18 +481,19 @@ def _offset_depth(win, r, factor, units):
 
 @njit(cache=True, error_model="numpy")
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
-                   clipper):
+                   clipper, edges):
     """Triangles of a batch to window-space runs (see the module docstring).
 
     Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
     filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
     polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
     the front faces' polygon mode first, then the back faces', when they differ.
-    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`).
+    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`);
+    ``edges`` the vertices' edge flags (empty: all boundary).
     """
     n = clip.shape[0]
     base = attrs.shape[1]
-    tris, flags = assemble_triangles(modes, starts)
+    tris, flags = assemble_triangles(modes, starts, edges)
     two = back.shape[0] == n and n > 0
     if two:
         # Two-sided lighting: the back colours ride along through clipping.
@@ -628,8 +642,8 @@ def _stipple_resets(modes, starts, total):
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs, out_lines,
-                  n0):
+def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, out_win, out_attrs,
+                  out_lines, n0):
     """One pass of :func:`stipple_lines`; with ``out_lines`` empty it only counts.
     Returns (segments, new vertices)."""
     f32 = np.float32
@@ -643,7 +657,10 @@ def _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_a
         b = lines[s, 1]
         x0, y0 = f32(win[a, 0]), f32(win[a, 1])
         x1, y1 = f32(win[b, 0]), f32(win[b, 1])
-        length = max(abs(x1 - x0), abs(y1 - y0))
+        if smooth:
+            length = np.sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0))
+        else:
+            length = max(abs(x1 - x0), abs(y1 - y0))
         steps = int(np.ceil(length)) if np.isfinite(length) else 0
         if reset[src[s]]:
             counter = 0
@@ -691,23 +708,24 @@ def _stipple_segment(win, attrs, a, b, t0, t1, out_win, out_attrs, out_lines, se
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def stipple_lines(win, attrs, lines, src, reset, pattern, factor):
+def stipple_lines(win, attrs, lines, src, reset, pattern, factor, smooth=False):
     """Line stipple (spec 3.4.2) as softpipe's draw stage (draw_pipe_stipple.c) does it:
-    per window-space line of length L = max(|dx|, |dy|) the counter runs over
+    per window-space line of length L = max(|dx|, |dy|) (sqrt(dx^2 + dy^2) for
+    smooth lines) the counter runs over
     ceil(L) pixels, bit ((counter / factor) mod 16) of the pattern says on or
     off, and each run of "on" becomes a line of its own (from i / L to j / L);
     the counter carries on, by ceil(L), from line to line until a reset.  Returns the vertex pool grown by the new end
     points, its attributes and the lines."""
     empty_win = np.empty((0, 4), np.float64)
     empty_attrs = np.empty((0, attrs.shape[1]), np.float32)
-    nseg, nv = _stipple_walk(win, attrs, lines, src, reset, pattern, factor, empty_win,
+    nseg, nv = _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, empty_win,
                              empty_attrs, np.empty((0, 2), np.int64), 0)
     out_win = np.empty((nv, 4), np.float64)
     out_attrs = np.empty((nv, attrs.shape[1]), np.float32)
     out_lines = np.empty((nseg, 2), np.int64)
     if nseg:
-        _stipple_walk(win, attrs, lines, src, reset, pattern, factor, out_win, out_attrs,
-                      out_lines, 0)
+        _stipple_walk(win, attrs, lines, src, reset, pattern, factor, smooth, out_win,
+                      out_attrs, out_lines, 0)
     win2 = np.empty((win.shape[0] + nv, 4), np.float64)
     win2[:win.shape[0]] = win
     win2[win.shape[0]:] = out_win
@@ -729,7 +747,8 @@ def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clip
     if rflags[RF_STIPPLE_FACTOR] > 0:
         reset = _stipple_resets(modes, starts, lines.shape[0])
         win, attrs2, lines2 = stipple_lines(win, attrs2, lines2, src, reset,
-                                            rflags[RF_STIPPLE_PATTERN], rflags[RF_STIPPLE_FACTOR])
+                                            rflags[RF_STIPPLE_PATTERN], rflags[RF_STIPPLE_FACTOR],
+                                            rflags[RF_SMOOTH_LINES] != 0)
     runs = np.zeros((1, 3), np.int64)
     _runs(runs[0], np.int64(RUN_LINES), np.int64(0), lines2.shape[0])
     return (win, attrs2, np.empty((0, 3), np.int64), lines2, np.empty(0, np.int64), runs)
