@@ -1,10 +1,11 @@
 """PyOpenGL-compatible ``GLU`` module: ``from texgl.GLU import *``.
 
 Every name of PyOpenGL's ``OpenGL.GLU`` (:mod:`texgl._surface`): matrices
-and projection, quadrics, mipmaps and the polygon tessellator
-(:mod:`texgl.glu.tess`, callback for callback as libGLU); the GLU entry
-points texgl does not implement (NURBS) raise NotImplementedError naming
-themselves.
+and projection, quadrics, mipmaps, the polygon tessellator
+(:mod:`texgl.glu.tess`, callback for callback as libGLU) and NURBS
+(:mod:`texgl.glu.nurbs`, after SGI libnurbs as Mesa's libGLU ships it); the
+GLU entry points texgl does not implement raise NotImplementedError naming
+themselves (docs/pyopengl_surface.md lists them).
 """
 
 from .errors import GLUError, GLError  # noqa: F401

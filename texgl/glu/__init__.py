@@ -1,5 +1,5 @@
 """GLU (the OpenGL Utility Library) on texgl: matrix helpers, projection, quadrics,
-mipmaps and the polygon tessellator.
+mipmaps, the polygon tessellator and NURBS.
 
 Conventions follow SGI's GLU sources (libutil/project.c), which Mesa's
 libGLU uses.
@@ -25,6 +25,9 @@ __all__ += ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
 from .tess import tessellator as _tessellator  # noqa: E402  (libtess)
 from .tess.tessellator import *  # noqa: E402,F401,F403
 __all__ += _tessellator.__all__
+from . import nurbs as _nurbs  # noqa: E402  (libnurbs)
+from .nurbs import *  # noqa: F401,F403,E402
+__all__ += [n for n in _nurbs.__all__ if n not in __all__]
 
 
 def _install_guards() -> None:
@@ -35,12 +38,14 @@ def _install_guards() -> None:
     from ..gl._guard import install
     from . import errors, matrix, mipmap, mipmap3d, project, quadric
     from .tess import tessellator
-    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator):
+    from .nurbs import api as nurbs_api
+    for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator, nurbs_api):
         install(mod, prefixes=("glu",))
     this = sys.modules[__name__]
     for name in __all__:
         if name.startswith("glu"):
-            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator):
+            for mod in (matrix, project, errors, quadric, mipmap, mipmap3d, tessellator,
+                        nurbs_api):
                 if name in vars(mod):
                     setattr(this, name, getattr(mod, name))
                     break
