@@ -215,6 +215,107 @@ for i, alignment in enumerate((4, 1)):
 ctx.save("unpack_alignment.png")
 ''')
 
+COMPRESSED = Figure(
+    name="compressed_textures",
+    title="Compressed textures: S3TC / DXT1 blocks",
+    panels=("GL_RGB8: 64x64 texels, 12 KiB", "GL_COMPRESSED_RGB_S3TC_DXT1: 2 KiB",
+            "RGB8, the top left 16x16 texels", "DXT1, the same texels: 4x4 blocks"),
+    columns=2,
+    pixelated=True,
+    text="""
+Texture memory was scarce, and S3TC (EXT_texture_compression_s3tc, the
+DXTn formats of Direct3D) packs an image into fixed-size blocks that the
+hardware decodes while sampling.  DXT1 stores each 4x4 block of texels in 8
+bytes: two end colours in 16-bit RGB 5:6:5 and a 2-bit index per texel,
+choosing one of the ends or one of two colours a third and two thirds of the
+way between them.  That is 4 bits per texel, a sixth of RGB8.
+
+The GL decodes these formats but does not have to encode them well, so
+programs ship images compressed offline and upload the blocks as they are
+with `glCompressedTexImage2D` (GL 1.3; PyOpenGL fills in its `imageSize`,
+the byte count: 8 per block for DXT1, 16 for DXT3 and DXT5, which add 8
+bytes of alpha).  The program here is its own
+offline compressor, the simplest there is: per block, the brightest and
+darkest texels are the end colours, and every texel takes the nearest of the
+four colours between them.
+
+Top: the original and the compressed texture.  Bottom: the top left corner
+magnified with `GL_NEAREST`: every 4x4 block now holds colours on one line
+through colour space, so a block on an edge between three colours cannot
+keep them all (the rings), and the 5:6:5 ends band smooth gradients.
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl.GL import *
+
+S = 256                                   # panel size in pixels
+DXT1 = 0x83F0                             # GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+ctx = texgl.Context(2 * S, 2 * S)
+glClearColor(0.1, 0.1, 0.12, 1)
+glClear(GL_COLOR_BUFFER_BIT)
+
+# The image: a colour wheel fading to grey, crossed by white rings.
+c = (np.arange(64) + 0.5) / 64 - 0.5
+x, y = np.meshgrid(c, -c)
+angle, radius = np.arctan2(y, x), np.hypot(x, y)
+wheel = 0.5 + 0.5 * np.cos(angle[..., None] - [0, 2.09, 4.19]) * np.clip(2 * radius, 0, 1)[..., None]
+rings = (np.abs(np.sin(40 * radius)) < 0.3)[..., None]
+image = (255 * np.where(rings, 1.0, wheel)).round().astype(np.uint8)        # (64, 64, 3)
+
+def dxt1(image):
+    """The DXT1 blocks of an (h, w, 3) uint8 image, block rows from the top."""
+    h, w, _ = image.shape
+    texels = image.reshape(h // 4, 4, w // 4, 4, 3).swapaxes(1, 2).reshape(-1, 16, 3)
+    texels = texels.astype(np.float64)
+    brightness = texels @ (0.299, 0.587, 0.114)
+    blocks = np.arange(len(texels))
+    ends = [texels[blocks, brightness.argmax(1)], texels[blocks, brightness.argmin(1)]]
+    c0, c1 = [(np.round(e * (31, 63, 31) / 255).astype(np.uint16) << (11, 5, 0)).sum(1,
+              dtype=np.uint16) for e in ends]
+    c0, c1 = np.maximum(c0, c1), np.minimum(c0, c1)   # c0 > c1: the four-colour mode
+    def rgb(c):                                       # a 5:6:5 colour as the GL decodes it
+        return np.stack([c >> 11, (c >> 5) & 63, c & 31], -1) * (255 / 31, 255 / 63, 255 / 31)
+    e0, e1 = rgb(c0), rgb(c1)
+    palette = np.stack([e0, e1, (2 * e0 + e1) / 3, (e0 + 2 * e1) / 3], 1)
+    index = ((texels[:, :, None] - palette[:, None]) ** 2).sum(-1).argmin(-1)
+    index[c0 == c1] = 0                               # one colour: index 3 would be black
+    bits = (index.astype(np.uint32) << (2 * np.arange(16, dtype=np.uint32))).sum(1,
+            dtype=np.uint32)
+    out = np.zeros(len(texels), [("c0", "<u2"), ("c1", "<u2"), ("bits", "<u4")])
+    out["c0"], out["c1"], out["bits"] = c0, c1, bits
+    return out.tobytes()
+
+blocks = dxt1(image[::-1])                # GL images start at the bottom row
+plain, packed = glGenTextures(2)
+glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+glBindTexture(GL_TEXTURE_2D, plain)
+glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, 64, 64, 0, GL_RGB, GL_UNSIGNED_BYTE, image[::-1])
+glBindTexture(GL_TEXTURE_2D, packed)
+glCompressedTexImage2D(GL_TEXTURE_2D, 0, DXT1, 64, 64, 0, blocks)   # imageSize: len(blocks)
+print("DXT1 image:", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE),
+      "bytes")
+for tex in (plain, packed):
+    glBindTexture(GL_TEXTURE_2D, tex)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
+
+glEnable(GL_TEXTURE_2D)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+for row, (s0, t0, s1, t1) in enumerate(((0, 0, 1, 1), (0, 0.75, 0.25, 1))):
+    for col, tex in enumerate((plain, packed)):
+        glViewport(col * S, (1 - row) * S, S, S)  # panels left to right, top row first
+        glBindTexture(GL_TEXTURE_2D, tex)
+        glBegin(GL_QUADS)
+        for s, t, vx, vy in ((s0, t0, -0.9, -0.9), (s1, t0, 0.9, -0.9), (s1, t1, 0.9, 0.9),
+                             (s0, t1, -0.9, 0.9)):
+            glTexCoord2f(s, t)
+            glVertex2f(vx, vy)
+        glEnd()
+
+ctx.save("compressed_textures.png")
+''')
+
 CHAPTER = Chapter(
     key="images",
     title="Texture images and pixel types",
@@ -225,5 +326,5 @@ each number means (`format` and `type`) and which components the texture
 should keep (`internalformat`).  The figures show each of these choices on
 one image.
 """,
-    figures=(PIXEL_TYPES, BASE_FORMATS, UNPACK_ALIGNMENT),
+    figures=(PIXEL_TYPES, BASE_FORMATS, UNPACK_ALIGNMENT, COMPRESSED),
 )

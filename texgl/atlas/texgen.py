@@ -420,6 +420,127 @@ ctx.save("shadow_map.png")
 """)
 
 
+POINT_SPRITES = Figure(
+    name="point_sprites",
+    title="Point sprites: texture coordinates generated across each point",
+    panels=("GL_POINTS: squares, sized by distance", "GL_POINT_SPRITE + GL_COORD_REPLACE",
+            "(s, t) across a sprite: origin UPPER_LEFT, LOWER_LEFT"),
+    text="""
+A particle system draws thousands of small glowing things, and a point is
+the cheapest primitive there is: one vertex.  Plain `GL_POINTS` are
+squares of one colour (left: 400 particles of a fountain at one moment,
+coloured by age).  `glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION,
+(a, b, c))` (GL 1.4) divides the point size by sqrt(a + b d + c d^2), d
+the eye distance, so near particles are drawn larger; with (0, 0, 1) the
+size falls off as 1/d, as perspective would shrink a real object.
+
+`glEnable(GL_POINT_SPRITE)` (ARB_point_sprite, GL 2.0) with
+`glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, GL_TRUE)` on a texture unit
+replaces that unit's (s, t) by coordinates running from 0 to 1 across the
+square, so each point shows the whole texture.  Middle: the same particles
+with a soft round glow texture, MODULATEd by their colour and added to the
+frame with `glBlendFunc(GL_SRC_ALPHA, GL_ONE)`.
+
+Right: which corner is (0, 0).  The texture is red along s and green along
+t, with a white square at s, t < 1/4.  The default
+`GL_POINT_SPRITE_COORD_ORIGIN` is `GL_UPPER_LEFT` (t = 0 at the top of the
+point, as in Direct3D); `glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN,
+GL_LOWER_LEFT)` puts t = 0 at the bottom, like the window's y (right
+sprite).
+""",
+    code='''
+import numpy as np
+import texgl
+from texgl.GL import *
+from texgl.GLU import *
+
+S = 256                                   # panel size in pixels
+ctx = texgl.Context(3 * S, S)
+glClearColor(0.02, 0.02, 0.06, 1)
+glClear(GL_COLOR_BUFFER_BIT)
+
+# The fountain at one moment: 400 particles launched from the origin, each
+# `age` seconds ago, falling under gravity; colour from white-hot to red.
+rng = np.random.default_rng(3)
+n = 400
+age = rng.uniform(0.0, 1.7, n)
+velocity = np.stack([rng.normal(0, 0.6, n), rng.uniform(3.0, 3.6, n),
+                     rng.normal(0, 0.6, n)], -1)
+position = velocity * age[:, None] - [0.0, 2.45, 0.0] * (age ** 2)[:, None]
+heat = 1 - age / 1.7
+colour = np.stack([np.ones(n), 0.25 + 0.7 * heat, 0.1 + 0.8 * heat ** 2,
+                   np.full(n, 0.8)], -1)
+
+# A soft round glow (white, alpha a Gaussian of the distance from the centre).
+c = (np.arange(32) + 0.5) / 32 - 0.5
+glow = np.exp(-(c[:, None] ** 2 + c[None, :] ** 2) / 0.05)
+glow_rgba = np.dstack([np.ones((32, 32, 3)), glow])
+glow_rgba = (255 * glow_rgba).round().astype(np.uint8)
+# An (s, t) texture: red along s, green along t, white where s, t < 1/4.
+st = (np.arange(16) + 0.5) / 16
+st_rgb = np.dstack([np.tile(st, (16, 1)), np.tile(st[:, None], (1, 16)), np.zeros((16, 16))])
+st_rgb[:4, :4] = 1.0
+st_rgb = (255 * st_rgb).round().astype(np.uint8)
+
+glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+glow_tex, st_tex = glGenTextures(2)
+for tex, image, fmt in ((glow_tex, glow_rgba, GL_RGBA), (st_tex, st_rgb, GL_RGB)):
+    glBindTexture(GL_TEXTURE_2D, tex)
+    glTexImage2D(GL_TEXTURE_2D, 0, fmt, image.shape[1], image.shape[0], 0, fmt,
+                 GL_UNSIGNED_BYTE, image)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)
+
+def fountain(panel):
+    glViewport(panel * S, 0, S, S)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(40.0, 1.0, 1.0, 20.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    gluLookAt(0.0, 0.5, 6.0, 0.0, 0.3, 0.0, 0.0, 1.0, 0.0)
+    glPointSize(0.4 * S)                  # the size at eye distance 1
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.0, 1.0))
+    glBegin(GL_POINTS)
+    for p, rgba in zip(position, colour):
+        glColor4f(*rgba)
+        glVertex3f(*p)
+    glEnd()
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, (1.0, 0.0, 0.0))
+
+fountain(0)                               # left: plain square points
+
+glEnable(GL_BLEND)                        # middle: glowing sprites, added up
+glBlendFunc(GL_SRC_ALPHA, GL_ONE)
+glEnable(GL_TEXTURE_2D)
+glBindTexture(GL_TEXTURE_2D, glow_tex)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+glEnable(GL_POINT_SPRITE)
+glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, GL_TRUE)
+fountain(1)
+glDisable(GL_BLEND)
+
+# Right: two large sprites showing their (s, t), the origin at the top, then the bottom.
+glViewport(2 * S, 0, S, S)
+glMatrixMode(GL_PROJECTION)
+glLoadIdentity()
+gluOrtho2D(0, 1, 0, 1)
+glMatrixMode(GL_MODELVIEW)
+glLoadIdentity()
+glBindTexture(GL_TEXTURE_2D, st_tex)
+glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+glPointSize(0.42 * S)
+for x, origin in ((0.27, GL_UPPER_LEFT), (0.73, GL_LOWER_LEFT)):
+    glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, origin)
+    glBegin(GL_POINTS)
+    glVertex2f(x, 0.5)
+    glEnd()
+
+ctx.save("point_sprites.png")
+''')
+
 CHAPTER = Chapter(
     key="texgen",
     title="Texture coordinate generation",
@@ -429,5 +550,5 @@ them from the vertex position or normal (glTexGen, spec section 2.11.4).
 Planes give stripes and projections; the sphere, normal and reflection maps
 give environment mapping; projected from a light, planes give shadow maps.
 """,
-    figures=(TEXGEN_LINEAR, SPHERE_MAP, CUBE_TEXGEN, SHADOW_MAP),
+    figures=(TEXGEN_LINEAR, SPHERE_MAP, CUBE_TEXGEN, SHADOW_MAP, POINT_SPRITES),
 )
