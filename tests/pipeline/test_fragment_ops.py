@@ -788,6 +788,40 @@ def test_blend_reads_unquantised_earlier_fragments_until_flush():
     assert tuple(fb.color[0, 0]) == (77,) * 4
 
 
+def test_a_frame_run_without_a_flush_keeps_the_float_shadow():
+    """A frame executed before a GL flush point (size limit, occlusion query) still
+    writes the float shadow, so a blend in the next execution reads 76.5 (-> 77);
+    a frame that ends in a flush and never reads the shadow skips writing it
+    (scene.py): the flush drops it anyway (-> 76)."""
+    for execute_between, expected in ((True, 77), (False, 76)):
+        fb = Framebuffer(1, 1)
+        clear_buffers(fb, color=(0, 0, 0, 0))
+        one(fb, (0.3,) * 4, FragmentOpsParams())
+        if execute_between:
+            fb.execute()
+        else:
+            fb.flush()
+        one(fb, (0.4 / 255,) * 4, ADD_ONE_ONE)
+        fb.flush()
+        assert tuple(fb.color[0, 0]) == (expected,) * 4
+
+
+def test_a_partial_colour_clear_without_the_shadow_keeps_the_other_channels():
+    """A clear of red only, in a frame that skips the float shadow, keeps the
+    other channels' 8-bit values: the same bytes as with the shadow kept."""
+    images = []
+    for keep_shadow in (True, False):
+        fb = Framebuffer(2, 2)
+        clear_buffers(fb, color=(0.3, 0.6, 0.2, 0.7))
+        fo.record_clear(fb, color=(0.9, 0.9, 0.9, 0.9), color_mask=(True, False, False, False))
+        if keep_shadow:
+            fb.execute()
+        fb.flush()
+        images.append(fb.color.copy())
+    assert np.array_equal(*images)
+    assert images[0][0, 0, 0] == kf.float_to_ubyte(np.float32(0.9))
+
+
 @pytest.mark.parametrize("flush,expected", [(False, (163, 67, 156, 54)), (True, (163, 66, 157, 55))])
 def test_twelve_blended_layers_match_softpipe(flush, expected):
     # Clear (0.3, 0.6, 0.9, 0.5), 12 layers of (0.77, 0.13, 0.5, 0.1) with

@@ -102,7 +102,7 @@ class Framebuffer:
         Runs the pending draws, then forgets the float colours, as a softpipe
         tile-cache flush does: later blending reads the stored 8-bit values.
         """
-        self.scene.execute()
+        self.scene.execute(flush=True)
         self.shadow_valid[:] = 0
 
     def image(self) -> np.ndarray:

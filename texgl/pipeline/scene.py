@@ -39,7 +39,7 @@ from numba import typed, types
 from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
-from .kernels.tile import (N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
+from .kernels.tile import (CFG_FLAGS, N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
                            link_blending, link_lighting, link_procedural, link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
@@ -288,8 +288,12 @@ class Scene:
             self._tex_lists[key] = lst
         return lst
 
-    def execute(self) -> None:
-        """Run the frame: bin, then shade every tile (kernels/tile.py); then start anew."""
+    def execute(self, flush: bool = False) -> None:
+        """Run the frame: bin, then shade every tile (kernels/tile.py); then start anew.
+
+        ``flush``: a GL flush point follows, which drops the float colour shadow
+        (Framebuffer.flush); then a frame that never reads it does not write it.
+        """
         if self.n == 0:
             self._count_samples([])
             return
@@ -306,7 +310,12 @@ class Scene:
                    self.planes, self.frag_xy, self.frag_z, self.frag_rgba,
                    self.clear_i, self.clear_f)
         state_t = (self.state_i, self.state_f)
-        fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, fb.config)
+        skip_shadow = flush and not _reads_shadow(self)
+        if skip_shadow:
+            self.state_i[:self.n_states, L.S_SKIP_SHADOW] = 1
+        config = fb.config.copy()
+        config[CFG_FLAGS] |= L.FB_SKIP_SHADOW if skip_shadow else 0
+        fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, config)
         tex = self._texture_list()
         shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
         link = _links(self)
@@ -354,6 +363,16 @@ def _forget_pool() -> None:
 
 
 os.register_at_fork(after_in_child=_forget_pool)
+
+
+def _reads_shadow(scene) -> bool:
+    """Whether a draw of the pending frame reads the float colour shadow:
+    blending, logic ops and partial colour masks combine with the destination.
+    (A clear of some channels only writes; its 8-bit result is the same.)"""
+    rows = scene.state_i[:scene.n_states]
+    mask = rows[:, L.S_COLOR_MASK]
+    return bool(np.any((rows[:, L.S_BLEND_ON] != 0) | (rows[:, L.S_LOGIC_ON] != 0)
+                       | ((mask != 0) & (mask != 15))))
 
 
 def _texturing(scene) -> bool:

@@ -104,7 +104,8 @@ S_POLY_STIPPLE = S_LOGIC_OP + 1                # 1: GL_POLYGON_STIPPLE on this r
 S_STIPPLE_ROWS = S_POLY_STIPPLE + 1            # 32 rows, bit x of row y: pixel (x, y) mod 32
 S_QUERY = S_STIPPLE_ROWS + 32                  # occlusion query slot counting samples, or -1
 S_SMOOTH = S_QUERY + 1                         # SMOOTH_POINTS / SMOOTH_LINES: AA coverage, or 0
-N_STATE_I = S_SMOOTH + 1
+S_SKIP_SHADOW = S_SMOOTH + 1                   # 1: no float shadow writes (scene.py, per execution)
+N_STATE_I = S_SKIP_SHADOW + 1
 #: Antialiased primitives (kernels/setup.py setup_smooth_*): the row's S_SMOOTH, and
 #: the words that follow each of their triangles' k + 2 attribute planes.
 SMOOTH_POINTS = 1
@@ -182,3 +183,4 @@ PB_HEADER = 16
 FB_HAS_ALPHA = 1
 FB_HAS_DEPTH = 2
 FB_HAS_STENCIL = 4
+FB_SKIP_SHADOW = 8     # this execution neither reads nor keeps the float shadow (scene.py)

@@ -45,7 +45,8 @@ from .fragment import (_alpha_factor, _clamp01, _combine, _compare, _pack4, _rgb
                        _stencil_op, _unpack, depth_to_uint, float_to_ubyte)
 from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MASK,
                      C_STENCIL_VALUE, C_X0, C_X1, C_Y0, C_Y1, CLEAR, F_ALPHA_REF,
-                     F_BLEND_COLOR, F_FOG, F_FOG_COLOR, F_UNIT0, FB_HAS_ALPHA, FRAGMENTS,
+                     F_BLEND_COLOR, F_FOG, F_FOG_COLOR, F_UNIT0, FB_HAS_ALPHA, FB_SKIP_SHADOW,
+                     FRAGMENTS,
                      FU_BIAS, FU_BORDER, FU_ENV, FU_MAX_ANISO, FU_MAX_LOD, FU_MIN_LOD,
                      FU_RGB_SCALE, FU_ALPHA_SCALE, FU_STRIDE, FU_SWITCH, I_COUNT, I_FIRST,
                      I_PLANES, LINE, MAX_UNITS, POINT, S_ALPHA_FUNC, S_ALPHA_ON, S_BLEND_ON,
@@ -54,7 +55,7 @@ from .layout import (C_COLOR, C_COLOR_WORD, C_DEPTH, C_DEPTH_VALUE, C_STENCIL_MA
                      S_FOG_ON, S_K, S_NUNITS, S_SRC_ALPHA, S_SRC_RGB, S_STENCIL_FAIL,
                      S_STENCIL_FUNC, S_STENCIL_ON, S_STENCIL_REF, S_STENCIL_VMASK,
                      S_STENCIL_WMASK, S_STENCIL_ZFAIL, S_STENCIL_ZPASS, S_UNIT0, S_X0, S_X1,
-                     S_Y0, S_Y1, S_QUERY, S_SMOOTH, SMOOTH_POINTS, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
+                     S_Y0, S_Y1, S_QUERY, S_SKIP_SHADOW, S_SMOOTH, SMOOTH_POINTS, TRIANGLE, U_ALPHA_FUNC, U_ALPHA_OP, U_ALPHA_SRC, U_ANISO,
                      U_COLUMN, U_MAG, U_MIN, U_ON, U_RGB_FUNC, U_RGB_OP, U_RGB_SRC, U_SINGLE,
                      U_PROCEDURAL, U_DEPTH, U_COMPARE, S_LIGHTING, S_LOGIC_ON, S_LOGIC_OP, S_POLY_STIPPLE, S_STIPPLE_ROWS, S_LIGHT_COLUMN, S_NORMAL_MAP, U_SLOT, U_STRIDE, U_TARGET, U_WRAP_R, U_WRAP_S, U_WRAP_T)
 from .raster import line_cover, point_cover, tri_cover
@@ -197,8 +198,9 @@ def _load_shadow(color, colorf, x0, y0, x1, y1):
 
 
 @njit(cache=True)
-def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, x0, y0, x1, y1):
-    """One clear command over the part of its rectangle inside the tile."""
+def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, skip_shadow, x0, y0, x1, y1):
+    """One clear command over the part of its rectangle inside the tile
+    (``skip_shadow``: the colours only, not the float shadow)."""
     cx0 = max(x0, ci[C_X0])
     cy0 = max(y0, ci[C_Y0])
     cx1 = min(x1, ci[C_X1])
@@ -216,7 +218,11 @@ def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, x0, y0, x1, y1):
         if not has_alpha:
             v3 = _F1
         # softpipe's tile holds the exact clear colour until flushed.
-        if cmask == 15:
+        if skip_shadow:
+            for y in range(cy0, cy1):
+                for x in range(cx0, cx1):
+                    color[y, x] = (color[y, x] & keep) | word
+        elif cmask == 15:
             for y in range(cy0, cy1):
                 for x in range(cx0, cx1):
                     color[y, x] = word
@@ -353,6 +359,16 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
         return
     if cmask == 15:
         # The common case in two loops: clamp and pack (vectorizes), then store.
+        if si[S_SKIP_SHADOW] != 0:
+            # Nothing in this execution reads the float shadow and the GL flush
+            # that ends it drops it (scene.py): the 8-bit colours are all there is.
+            for i in range(m):
+                words[i] = _pack4(col[0, i], col[1, i], col[2, i],
+                                  col[3, i] if has_alpha else _F1)
+            for i in range(m):
+                if alive[i] != 0:
+                    color[pos[1, i], pos[0, i]] = words[i]
+            return
         for i in range(m):
             o0 = _clamp01(col[0, i])
             o1 = _clamp01(col[1, i])
@@ -1051,6 +1067,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
     hs = cfg[CFG_H]
     tsize = cfg[CFG_TILE]
     has_alpha = (cfg[CFG_FLAGS] & FB_HAS_ALPHA) != 0
+    skip_shadow = (cfg[CFG_FLAGS] & FB_SKIP_SHADOW) != 0
     dbits = cfg[CFG_DEPTH_BITS]
     tx = t % cfg[CFG_NTX]
     ty = t // cfg[CFG_NTX]
@@ -1079,14 +1096,14 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
             break
         if kind == CLEAR:
             ci = clear_i[prim_info[p, I_PLANES]]
-            if shadow_ok[t] == 0 and ci[C_COLOR] != 0:
+            if shadow_ok[t] == 0 and ci[C_COLOR] != 0 and not skip_shadow:
                 if _clear_covers_tile(ci, x0, y0, x1, y1):
                     shadow_ok[t] = 1
                 else:
                     _load_shadow(color, colorf, x0, y0, x1, y1)
                     shadow_ok[t] = 1
             _clear(ci, clear_f[prim_info[p, I_PLANES]], color, colorf, depth, stencil,
-                   has_alpha, x0, y0, x1, y1)
+                   has_alpha, skip_shadow, x0, y0, x1, y1)
             continue
         si = state_i[sidx]
         bx0 = max(x0, si[S_X0])
@@ -1095,7 +1112,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
         by1 = min(y1, si[S_Y1])
         if bx0 >= bx1 or by0 >= by1:
             continue
-        if shadow_ok[t] == 0:
+        if shadow_ok[t] == 0 and not skip_shadow:
             _load_shadow(color, colorf, x0, y0, x1, y1)
             shadow_ok[t] = 1
         o = prim_info[p, I_PLANES]
