@@ -490,6 +490,18 @@ def _index(off, w, h, d, x, y, z):
     return off + (z * h + y) * w + x
 
 
+@njit(cache=True, inline="always")
+def _gather_words(blob, ntaps, n, taps):
+    """Each tap's packed code word replaces its index in ``taps`` (-1, the
+    border, stays).  In ``taps`` rather than a view of ``vals``: with the two
+    apart the decode loops after it vectorize (twice as fast)."""
+    data = np.int64(blob[TB_DATA])
+    for j in range(ntaps):
+        for i in range(n):
+            k = taps[j, i]
+            taps[j, i] = np.int64(blob[data + k]) if k >= 0 else np.int64(-1)
+
+
 @njit(cache=True, error_model="numpy")
 def _gather(blob, fblob, ntaps, n, taps, vals, border):
     """Decode the taps of fragments 0..n-1: ``vals[c, j, i]`` is channel c of
@@ -518,26 +530,24 @@ def _gather(blob, fblob, ntaps, n, taps, vals, border):
                     vals[2, j, i] = fblob[e + 2]
                     vals[3, j, i] = fblob[e + 3]
         return
-    words = vals[0].view(np.uint32)          # the codes, decoded in place below
-    for j in range(ntaps):
-        for i in range(n):
-            k = taps[j, i]
-            words[j, i] = blob[data + k] if k >= 0 else np.uint32(0)
+    _gather_words(blob, ntaps, n, taps)
     if storage == STORAGE_CODES8:
         for j in range(ntaps):
             for i in range(n):
-                w = words[j, i]
-                border_tap = taps[j, i] < 0
+                word = taps[j, i]
+                border_tap = word < 0
+                w = np.uint32(word)
+                vals[0, j, i] = b0 if border_tap else _code8(w, 0)
                 vals[1, j, i] = b1 if border_tap else _code8(w, 1)
                 vals[2, j, i] = b2 if border_tap else _code8(w, 2)
                 vals[3, j, i] = b3 if border_tap else _code8(w, 3)
-                vals[0, j, i] = b0 if border_tap else _code8(w, 0)
         return
     for j in range(ntaps):
         for i in range(n):
-            w = words[j, i]
-            border_tap = taps[j, i] < 0
-            for c in (1, 2, 3, 0):
+            word = taps[j, i]
+            border_tap = word < 0
+            w = np.uint32(word)
+            for c in range(4):
                 code = np.int64((w >> np.uint32(8 * c)) & np.uint32(0xFF))
                 vals[c, j, i] = border[c] if border_tap else fblob[lut + 256 * c + code]
 
