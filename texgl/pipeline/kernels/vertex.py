@@ -117,6 +117,12 @@ def _mv(m, p0, p1, p2, p3, j):
     return p0 * m[j, 0] + p1 * m[j, 1] + p2 * m[j, 2] + p3 * m[j, 3]
 
 
+@njit(cache=True, inline="always")
+def _mv3(m, u, p0, p1, p2, p3, j):
+    """:func:`_mv` of matrix ``m[u]`` (4x4), without a view of it."""
+    return p0 * m[u, j, 0] + p1 * m[u, j, 1] + p2 * m[u, j, 2] + p3 * m[u, j, 3]
+
+
 @njit(cache=True, error_model="numpy")
 def transform(pos, mv, proj, eye, clip):
     """Eye and clip coordinates of every vertex (spec 2.11): float64 (n, 4)."""
@@ -369,19 +375,21 @@ def _needs(modes):
     return need_n, need_r
 
 
-@njit(cache=True, error_model="numpy")
-def texgen_unit(t, modes_u, obj_u, eye_u, pos, eye, i, nrm, refl, sph):
-    """One unit's (s, t, r, q) with generation applied (spec 2.11.4), in place in ``t``
+@njit(cache=True, inline="always")
+def texgen_unit(t, modes, obj_planes, eye_planes, u, pos, eye, i, nrm, refl, sph):
+    """Unit u's (s, t, r, q) with generation applied (spec 2.11.4), in place in ``t``
     (float64 (4,)): OBJECT_LINEAR p_o . object position, EYE_LINEAR p_e' . eye
-    position, SPHERE_MAP, REFLECTION_MAP r, NORMAL_MAP n (zero past their coordinates)."""
+    position, SPHERE_MAP, REFLECTION_MAP r, NORMAL_MAP n (zero past their coordinates).
+    Indexes the units' arrays rather than taking views of them: a view per vertex
+    costs reference counting."""
     for j in range(4):
-        m = modes_u[j]
+        m = modes[u, j]
         if m < 0:
             continue
         if m == TG_OBJECT_LINEAR:
-            t[j] = _mv(obj_u, pos[i, 0], pos[i, 1], pos[i, 2], pos[i, 3], j)
+            t[j] = _mv3(obj_planes, u, pos[i, 0], pos[i, 1], pos[i, 2], pos[i, 3], j)
         elif m == TG_EYE_LINEAR:
-            t[j] = _mv(eye_u, eye[i, 0], eye[i, 1], eye[i, 2], eye[i, 3], j)
+            t[j] = _mv3(eye_planes, u, eye[i, 0], eye[i, 1], eye[i, 2], eye[i, 3], j)
         elif m == TG_SPHERE_MAP:
             t[j] = sph[j] if j < 2 else 0.0
         elif m == TG_REFLECTION_MAP:
@@ -391,33 +399,34 @@ def texgen_unit(t, modes_u, obj_u, eye_u, pos, eye, i, nrm, refl, sph):
 
 
 @njit(cache=True, error_model="numpy")
-def texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3,
+def texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3,
               flags, rescale64, out):
-    """Texture coordinates of vertex i for every used unit (spec 2.11.4): texgen
-    where enabled, then the unit's texture matrix; written to ``out[i, V_TEX0 + 4u:]``."""
+    """Texture coordinates of every vertex for every used unit (spec 2.11.4): texgen
+    where enabled, then the unit's texture matrix; written to ``out[:, V_TEX0 + 4u:]``.
+    One loop over the batch: called per vertex it cost eight times as much."""
     need_n, need_r = _needs(modes)
     nrm = np.zeros(3)
     refl = np.zeros(3)
     sph = np.zeros(2)
-    if need_n:
-        nrm[0], nrm[1], nrm[2] = texgen_normal(np.float64(rec[i, R_NORMAL]),
-                                               np.float64(rec[i, R_NORMAL + 1]),
-                                               np.float64(rec[i, R_NORMAL + 2]), nm3, flags,
-                                               rescale64)
-    if need_r:
-        refl[0], refl[1], refl[2] = reflect(eye[i, 0], eye[i, 1], eye[i, 2], nrm[0], nrm[1],
-                                            nrm[2])
-        sph[0], sph[1] = sphere_coords(refl[0], refl[1], refl[2])
     t = np.empty(4)
-    for u in range(unit_cols.shape[0]):
-        col = unit_cols[u]
-        for j in range(4):
-            t[j] = np.float64(rec[i, col + j])
-        texgen_unit(t, modes[u], obj_planes[u], eye_planes[u], pos, eye, i, nrm, refl, sph)
-        m4 = tex_mats[u]
-        base = V_TEX0 + 4 * u
-        for j in range(4):
-            out[i, base + j] = np.float32(_mv(m4, t[0], t[1], t[2], t[3], j))
+    for i in range(rec.shape[0]):
+        if need_n:
+            nrm[0], nrm[1], nrm[2] = texgen_normal(np.float64(rec[i, R_NORMAL]),
+                                                   np.float64(rec[i, R_NORMAL + 1]),
+                                                   np.float64(rec[i, R_NORMAL + 2]), nm3, flags,
+                                                   rescale64)
+        if need_r:
+            refl[0], refl[1], refl[2] = reflect(eye[i, 0], eye[i, 1], eye[i, 2], nrm[0], nrm[1],
+                                                nrm[2])
+            sph[0], sph[1] = sphere_coords(refl[0], refl[1], refl[2])
+        for u in range(unit_cols.shape[0]):
+            col = unit_cols[u]
+            for j in range(4):
+                t[j] = np.float64(rec[i, col + j])
+            texgen_unit(t, modes, obj_planes, eye_planes, u, pos, eye, i, nrm, refl, sph)
+            base = V_TEX0 + 4 * u
+            for j in range(4):
+                out[i, base + j] = np.float32(_mv3(tex_mats, u, t[0], t[1], t[2], t[3], j))
 
 
 @njit(cache=True, error_model="numpy")
@@ -484,9 +493,9 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
             attrs[i, V_FOG] = rec[i, R_FOG]
         else:
             attrs[i, V_FOG] = np.float32(abs(eye[i, 2]))
-        if nu:
-            texcoords(rec, i, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-                      nm3, flags, rescale64, attrs)
+    if nu:
+        texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3, flags,
+                  rescale64, attrs)
     return clip, attrs, back
 
 
@@ -542,6 +551,8 @@ def texgen_stream(tc, pos, eye, normals, modes_u, obj_u, eye_u, nm3, flags, resc
     n = tc.shape[0]
     out = np.empty((n, 4), np.float64)
     one = modes_u.reshape(1, 4)
+    obj_one = obj_u.reshape(1, 4, 4)
+    eye_one = eye_u.reshape(1, 4, 4)
     need_n, need_r = _needs(one)
     nrm = np.zeros(3)
     refl = np.zeros(3)
@@ -557,7 +568,7 @@ def texgen_stream(tc, pos, eye, normals, modes_u, obj_u, eye_u, nm3, flags, resc
             sph[0], sph[1] = sphere_coords(refl[0], refl[1], refl[2])
         for j in range(4):
             t[j] = tc[i, j]
-        texgen_unit(t, modes_u, obj_u, eye_u, pos, eye, i, nrm, refl, sph)
+        texgen_unit(t, one, obj_one, eye_one, 0, pos, eye, i, nrm, refl, sph)
         for j in range(4):
             out[i, j] = t[j]
     return out
