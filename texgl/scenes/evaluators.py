@@ -31,7 +31,7 @@ def _hill():
 _TEX2 = np.array([[[0.0, 0.0], [0.0, 2.0]], [[2.0, 0.0], [2.0, 2.0]]], np.float32)
 
 
-def _perspective(GL, GLU, x, y, w, h, tilt=-55.0, dist=6.0):
+def _perspective(GL, GLU, x, y, w, h, tilt=-55.0, dist=6.0, spin=20.0):
     GL.glViewport(x, y, w, h)
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
@@ -41,7 +41,7 @@ def _perspective(GL, GLU, x, y, w, h, tilt=-55.0, dist=6.0):
     GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (-0.4, 0.5, 1.0, 0.0))
     GL.glTranslatef(0.0, 0.0, -dist)
     GL.glRotatef(tilt, 1.0, 0.0, 0.0)
-    GL.glRotatef(20.0, 0.0, 0.0, 1.0)
+    GL.glRotatef(spin, 0.0, 0.0, 1.0)
 
 
 def _light(GL):

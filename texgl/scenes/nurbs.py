@@ -13,22 +13,14 @@ import math
 import numpy as np
 
 from ._registry import scene
+from .evaluators import _perspective
 
 W = H = 96
 _CUBIC = np.array([0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0], np.float32)
 
 
 def _view(GL, GLU, w=W, h=H, dist=6.0, tilt=-55.0, spin=20.0):
-    GL.glViewport(0, 0, w, h)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GLU.gluPerspective(40.0, w / h, 1.0, 20.0)
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
-    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (-0.4, 0.5, 1.0, 0.0))
-    GL.glTranslatef(0.0, 0.0, -dist)
-    GL.glRotatef(tilt, 1.0, 0.0, 0.0)
-    GL.glRotatef(spin, 0.0, 0.0, 1.0)
+    _perspective(GL, GLU, 0, 0, w, h, tilt=tilt, dist=dist, spin=spin)
 
 
 def _light(GL):

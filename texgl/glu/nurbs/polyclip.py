@@ -24,7 +24,7 @@ import numpy as np
 EPS = 1e-12
 
 
-def _clip_t(a, b, u0, u1, v0, v1):
+def clip_t(a, b, u0, u1, v0, v1):
     """Liang-Barsky parameters (ta, tb) of segment a-b inside the square, or None."""
     dx, dy = b[0] - a[0], b[1] - a[1]
     ta, tb = 0.0, 1.0
@@ -66,7 +66,7 @@ def _pieces(loop, u0, u1, v0, v1):
         a, b = loop[i], loop[(i + 1) % n]
         if a[0] == b[0] and a[1] == b[1]:
             continue
-        segs.append((a, b, _clip_t(a, b, u0, u1, v0, v1)))
+        segs.append((a, b, clip_t(a, b, u0, u1, v0, v1)))
     if not segs:
         return [], []
     if all(t is not None and t[0] <= EPS and t[1] >= 1 - EPS for _, _, t in segs):

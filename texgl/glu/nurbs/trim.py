@@ -51,7 +51,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import sampling as S
-from .polyclip import region_polygons, triangulate_square
+from .polyclip import clip_t, region_polygons, triangulate_square
 from . import slicer as _slicer
 from .render import load_cell, cell_rates, Cell
 
@@ -537,20 +537,11 @@ def _inside(pt, loop) -> bool:
 def _clip(seg, u0, u1, v0, v1):
     """Liang-Barsky: the part of segment (2, 2) inside the rectangle, or None."""
     (x0, y0), (x1, y1) = seg
+    t = clip_t((x0, y0), (x1, y1), u0, u1, v0, v1)
+    if t is None:
+        return None
+    ta, tb = t
     dx, dy = x1 - x0, y1 - y0
-    ta, tb = 0.0, 1.0
-    for p, q in ((-dx, x0 - u0), (dx, u1 - x0), (-dy, y0 - v0), (dy, v1 - y0)):
-        if p == 0:
-            if q < 0:
-                return None
-            continue
-        r = q / p
-        if p < 0:
-            ta = max(ta, r)
-        else:
-            tb = min(tb, r)
-        if ta > tb:
-            return None
     return ((x0 + ta * dx, y0 + ta * dy), (x0 + tb * dx, y0 + tb * dy))
 
 
