@@ -362,9 +362,8 @@ def front_end_constants(params: DrawParams) -> tuple:
     if not proj.flags.c_contiguous:
         proj = np.ascontiguousarray(proj)
     if needs_normals:
-        nm, rescale, nm3, rescale64 = _matrix_derived(
-            params, "normals", (mv,),
-            lambda: (*lighting_stage._normal_matrix(mv), *texgen.normal_matrix(mv)))
+        nm, rescale, nm3, rescale64 = _matrix_derived(params, "normals", (mv,),
+                                                      lambda: _normal_matrices(mv))
     else:
         nm, rescale, nm3, rescale64 = _NO_NORMALS
     if params.units:
@@ -383,6 +382,13 @@ def front_end_constants(params: DrawParams) -> tuple:
 
 
 _NO_NORMALS = (np.eye(3, dtype=np.float32), np.float32(1.0), np.eye(3), 1.0)
+
+
+def _normal_matrices(mv: np.ndarray) -> tuple:
+    """The lighting's and texgen's normal matrices and rescale factors, from one
+    inverse of the modelview (both take the same M^-1)."""
+    inv = safe_inverse(mv)
+    return (*lighting_stage._normal_matrix(mv, inv), *texgen.normal_matrix(mv, inv))
 
 
 def check_same_state(cached: DrawParams, fresh: DrawParams, fb) -> None:

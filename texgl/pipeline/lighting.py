@@ -159,9 +159,11 @@ def _records(n, normals=None, colors=None):
     return rec
 
 
-def _normal_matrix(modelview):
-    """The lighting's normal matrix (upper 3x3 of M^-1, float32) and GL_RESCALE_NORMAL's factor."""
-    inv = safe_inverse(modelview)
+def _normal_matrix(modelview, inv=None):
+    """The lighting's normal matrix (upper 3x3 of M^-1, float32) and GL_RESCALE_NORMAL's
+    factor; ``inv``: ``safe_inverse(modelview)`` when the caller has it."""
+    if inv is None:
+        inv = safe_inverse(modelview)
     # f = 1 / sqrt(m31^2 + m32^2 + m33^2) of M^-1 (spec 2.11.3; Mesa
     # update_modelview_scale, which also treats a tiny row as 1).
     f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)

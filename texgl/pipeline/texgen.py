@@ -92,12 +92,14 @@ class TexGenParams:
         return any(m in _NORMAL_MODES for m in self.modes)
 
 
-def normal_matrix(modelview: np.ndarray):
+def normal_matrix(modelview: np.ndarray, inv=None):
     """Texgen's normal matrix (the inverse of the upper 3x3 of M, float64) and
     GL_RESCALE_NORMAL's factor 1 / sqrt(m31^2 + m32^2 + m33^2) of M^-1 (Mesa
-    ``_ModelViewInvScale``; a tiny row counts as 1)."""
+    ``_ModelViewInvScale``; a tiny row counts as 1).  ``inv``: ``safe_inverse(M)``
+    when the caller has it."""
     modelview = np.asarray(modelview, np.float64)
-    inv = safe_inverse(modelview)
+    if inv is None:
+        inv = safe_inverse(modelview)
     f = float(inv[2, 0] ** 2 + inv[2, 1] ** 2 + inv[2, 2] ** 2)
     return np.ascontiguousarray(safe_inverse(modelview[:3, :3])), 1.0 / np.sqrt(f if f >= 1e-12 else 1.0)
 
