@@ -158,6 +158,13 @@ def pixel_rectangle(ctx, token: int) -> bool:
 
 # --- entry points --------------------------------------------------------------------
 
+def _flat_buffer(buffer) -> np.ndarray:
+    """The program's buffer (a NumPy array, or a ctypes array) as a flat view,
+    which the hit records or feedback values are written into."""
+    arr = buffer if isinstance(buffer, np.ndarray) else np.ctypeslib.as_array(buffer)
+    return arr.reshape(-1)
+
+
 def glSelectBuffer(size, buffer=None):
     """The array hit records go to (spec 5.2); returns it (a new uint32 array of
     ``size`` when none is given, as PyOpenGL does)."""
@@ -174,11 +181,7 @@ def glSelectBuffer(size, buffer=None):
     if buffer is None:
         arr = np.zeros(n, np.uint32)
     else:
-        arr = np.asarray(buffer)
-        if not (isinstance(buffer, np.ndarray) and arr.dtype == np.uint32 and arr.flags.writeable
-                and arr.flags.c_contiguous):
-            arr = np.ctypeslib.as_array(buffer) if not isinstance(buffer, np.ndarray) else arr
-        arr = arr.reshape(-1)
+        arr = _flat_buffer(buffer)
         if arr.size < n:
             return C.invalid_value(op, *args, hint=f"the buffer holds {arr.size} values, not {n}")
     sel.select_buffer, sel.select_size = arr, n
@@ -204,8 +207,7 @@ def glFeedbackBuffer(size, type, buffer=None):
     if buffer is None:
         arr = np.zeros(n, np.float32)
     else:
-        arr = (buffer if isinstance(buffer, np.ndarray) else np.ctypeslib.as_array(buffer)
-               ).reshape(-1)
+        arr = _flat_buffer(buffer)
         if arr.size < n:
             return C.invalid_value(op, *args, hint=f"the buffer holds {arr.size} values, not {n}")
     sel.feedback_buffer, sel.feedback_size, sel.feedback_type = arr, n, vtype

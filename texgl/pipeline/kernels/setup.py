@@ -215,6 +215,22 @@ def point_size(pp, attrs, v):
     return min(s, np.float32(pp[PP_MAX]))
 
 
+@njit(cache=True, inline="always")
+def _square(P, pv, v, x0, y0, x1, y1):
+    """The square [x0, x1] x [y0, y1] of vertex v as two triangles, as Mesa splits
+    a point's quad: v0 top-left, v2 top-right, v3 bottom-right; then v0, v3, v1
+    bottom-left."""
+    P[0, 0, 0], P[0, 0, 1] = x0, y1
+    P[0, 1, 0], P[0, 1, 1] = x1, y1
+    P[0, 2, 0], P[0, 2, 1] = x1, y0
+    P[1, 0, 0], P[1, 0, 1] = x0, y1
+    P[1, 1, 0], P[1, 1, 1] = x1, y0
+    P[1, 2, 0], P[1, 2, 1] = x0, y0
+    for t in range(2):
+        for j in range(3):
+            pv[t, j] = v
+
+
 @njit(cache=True, error_model="numpy")
 def setup_sprites(points, win, attrs, flat, pp, hs, width, kind_code, state, start, pstart,
                   kinds, states, geoms, infos, boxes, planes):
@@ -238,16 +254,7 @@ def setup_sprites(points, win, attrs, flat, pp, hs, width, kind_code, state, sta
         x1 = win[v, 0] + h + 0.125
         y0 = win[v, 1] - h + 0.125
         y1 = win[v, 1] + h + 0.125
-        # v0 top-left, v2 top-right, v3 bottom-right; then v0, v3, v1 bottom-left.
-        P[0, 0, 0], P[0, 0, 1] = x0, y1
-        P[0, 1, 0], P[0, 1, 1] = x1, y1
-        P[0, 2, 0], P[0, 2, 1] = x1, y0
-        P[1, 0, 0], P[1, 0, 1] = x0, y1
-        P[1, 1, 0], P[1, 1, 1] = x1, y0
-        P[1, 2, 0], P[1, 2, 1] = x0, y0
-        for t in range(2):
-            for j in range(3):
-                pv[t, j] = v
+        _square(P, pv, v, x0, y0, x1, y1)
         a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state,
                                start + n, pstart + w, kinds, states, geoms, infos, boxes, planes)
         iw = win[v, 3]
@@ -393,15 +400,7 @@ def setup_smooth_points(points, win, attrs, flat, pp, hs, width, kind_code, stat
         yc = win[v, 1]
         rr = np.float64(r)
         x0, x1, y0, y1 = xc - rr, xc + rr, yc - rr, yc + rr
-        P[0, 0, 0], P[0, 0, 1] = x0, y1
-        P[0, 1, 0], P[0, 1, 1] = x1, y1
-        P[0, 2, 0], P[0, 2, 1] = x1, y0
-        P[1, 0, 0], P[1, 0, 1] = x0, y1
-        P[1, 1, 0], P[1, 1, 1] = x1, y0
-        P[1, 2, 0], P[1, 2, 1] = x0, y0
-        for t in range(2):
-            for j in range(3):
-                pv[t, j] = v
+        _square(P, pv, v, x0, y0, x1, y1)
         a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kind_code, state,
                                start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                planes, AA_WORDS)
