@@ -80,6 +80,16 @@ def _cell(GL, col, row, cols, rows, w, h):
 
 _W = 128
 
+#: A concave polygon with a notch at the top, and a hole (both counter-clockwise / clockwise).
+_OUTER = [(-0.9, -0.9, 0.0), (0.9, -0.9, 0.0), (0.9, 0.9, 0.0), (0.0, 0.3, 0.0),
+          (-0.9, 0.9, 0.0)]
+_HOLE = [(-0.4, -0.5, 0.0), (-0.4, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, -0.5, 0.0)]
+
+
+def _combine_position(coords, data, weights):
+    """Combine callback: the new vertex is just its position."""
+    return (coords[0], coords[1], coords[2])
+
 
 @scene(_W, _W, tags=("glu", "tessellator", "winding", "combine"))
 def tess_star_winding_rules(GL, GLU):
@@ -107,10 +117,7 @@ def tess_polygon_with_hole(GL, GLU):
     two crossing squares under NONZERO and ABS_GEQ_TWO."""
     GL.glClearColor(0.08, 0.08, 0.1, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-    outer = [(-0.9, -0.9, 0.0), (0.9, -0.9, 0.0), (0.9, 0.9, 0.0), (0.0, 0.3, 0.0),
-             (-0.9, 0.9, 0.0)]
-    hole = [(-0.4, -0.5, 0.0), (-0.4, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, -0.5, 0.0)]
-    combine = lambda c, d, w: (c[0], c[1], c[2])            # noqa: E731
+    outer, hole, combine = _OUTER, _HOLE, _combine_position
     # Top left: filled, with the boundary drawn on top.
     _cell(GL, 0, 0, 2, 2, _W, _W)
     GL.glColor3f(0.3, 0.7, 1.0)
@@ -149,10 +156,7 @@ def tess_edge_flag_outlines(GL, GLU):
     hole; right: a {7/3} star under ODD), filled underneath."""
     GL.glClearColor(0.08, 0.08, 0.1, 1.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-    outer = [(-0.9, -0.9, 0.0), (0.9, -0.9, 0.0), (0.9, 0.9, 0.0), (0.0, 0.3, 0.0),
-             (-0.9, 0.9, 0.0)]
-    hole = [(-0.4, -0.5, 0.0), (-0.4, 0.0, 0.0), (0.5, 0.0, 0.0), (0.5, -0.5, 0.0)]
-    combine = lambda c, d, w: (c[0], c[1], c[2])            # noqa: E731
+    outer, hole, combine = _OUTER, _HOLE, _combine_position
     for col, (contours, rule) in enumerate((([outer, hole], None),
                                              ([_star(7, 3, 0.95)], GLU.GLU_TESS_WINDING_ODD))):
         _cell(GL, col, 0, 2, 1, _W, _W // 2)
