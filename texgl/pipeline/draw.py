@@ -603,7 +603,12 @@ _LINKED_KINDS = set()
 def _links(kind: int, params: DrawParams) -> np.ndarray:
     """The front end's entry points for draws of ``kind`` under ``params``
     (kernels/frontend.link: compiled the first time they are needed)."""
-    key = (kind, params.lighting is not None)
+    runs = ()
+    if kind == 2:
+        # Polygons in glPolygonMode GL_POINT / GL_LINE become runs of points / lines.
+        runs = tuple(sorted({0 if m == PolygonMode.POINT else 1
+                             for m in params.polygon_mode if m != PolygonMode.FILL}))
+    key = (kind, params.lighting is not None, runs)
     if key not in _LINKED_KINDS:
         FE.link(_LINKS, *key)
         _LINKED_KINDS.add(key)

@@ -37,39 +37,49 @@ from numba import njit
 from .link import INTERNAL
 
 
+# The arrays grow by copying in loops: a slice assignment (``b[:n] = a``)
+# makes Numba compile its shape-mismatch error path, string formatting
+# included, about four seconds of an empty cache's first frame.
 @njit(cache=True, **INTERNAL)
-def _grow_rows_f64(a, rows):
-    b = np.empty((rows, a.shape[1]), np.float64)
-    b[: a.shape[0]] = a
+def _grow_rows(a, rows):
+    b = np.empty((rows, a.shape[1]), a.dtype)
+    for i in range(a.shape[0]):
+        for q in range(a.shape[1]):
+            b[i, q] = a[i, q]
     return b
 
 
 @njit(cache=True, **INTERNAL)
-def _grow_rows_f32(a, rows):
-    b = np.empty((rows, a.shape[1]), np.float32)
-    b[: a.shape[0]] = a
+def _grow(a, size):
+    b = np.empty(size, a.dtype)
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
 
 
 @njit(cache=True, **INTERNAL)
-def _grow_rows_i64(a, rows):
-    b = np.empty((rows, a.shape[1]), np.int64)
-    b[: a.shape[0]] = a
-    return b
+def _append_rows(a, b, nb):
+    """The rows of ``a``, then the first ``nb`` rows of ``b`` (as wide as ``a``)."""
+    out = np.empty((a.shape[0] + nb, a.shape[1]), a.dtype)
+    for i in range(a.shape[0]):
+        for q in range(a.shape[1]):
+            out[i, q] = a[i, q]
+    for i in range(nb):
+        for q in range(a.shape[1]):
+            out[a.shape[0] + i, q] = b[i, q]
+    return out
 
 
 @njit(cache=True, **INTERNAL)
-def _grow_rows_bool(a, rows):
-    b = np.empty((rows, a.shape[1]), np.bool_)
-    b[: a.shape[0]] = a
-    return b
-
-
-@njit(cache=True, **INTERNAL)
-def _grow_i64(a, size):
-    b = np.empty(size, np.int64)
-    b[: a.shape[0]] = a
-    return b
+def _side_by_side(a, b):
+    """The columns of ``a``, then those of ``b`` (as many rows as ``a``)."""
+    out = np.empty((a.shape[0], a.shape[1] + b.shape[1]), a.dtype)
+    for i in range(a.shape[0]):
+        for q in range(a.shape[1]):
+            out[i, q] = a[i, q]
+        for q in range(b.shape[1]):
+            out[i, a.shape[1] + q] = b[i, q]
+    return out
 
 
 @njit(cache=True)
@@ -226,8 +236,8 @@ def clip_triangle_polygons(clip, attrs, dist, tris, cand, masks, planes, edges_i
                 else:
                     if nv >= cap_v:
                         cap_v *= 2
-                        new_clip = _grow_rows_f64(new_clip, cap_v)
-                        new_attrs = _grow_rows_f32(new_attrs, cap_v)
+                        new_clip = _grow_rows(new_clip, cap_v)
+                        new_attrs = _grow_rows(new_attrs, cap_v)
                     for q in range(4):
                         va[q] = clip[base, q] if base < n else new_clip[base - n, q]
                         vb[q] = clip[other, q] if other < n else new_clip[other - n, q]
@@ -269,9 +279,9 @@ def clip_triangle_polygons(clip, attrs, dist, tris, cand, masks, planes, edges_i
 
         if nt + count - 2 > cap_t:
             cap_t = max(2 * cap_t, nt + count - 2)
-            out_tris = _grow_rows_i64(out_tris, cap_t)
-            out_src = _grow_i64(out_src, cap_t)
-            out_edges = _grow_rows_bool(out_edges, cap_t)
+            out_tris = _grow_rows(out_tris, cap_t)
+            out_src = _grow(out_src, cap_t)
+            out_edges = _grow_rows(out_edges, cap_t)
         for i in range(2, count):
             out_tris[nt, 0] = in_ids[i - 1]
             out_tris[nt, 1] = in_ids[i]

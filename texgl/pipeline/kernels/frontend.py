@@ -48,17 +48,27 @@ LINES = KernelSignature.parse("line stage", (
 POINTS = KernelSignature.parse("point stage", (
     f"{_RUNS}({_C1['int64']}, {_C2['float64']}, {_C2['float32']}, {_C2['float64']}, "
     f"{_C1['float64']}, {_C1['float64']})"))
+# (kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes): where
+# a set-up writes in the frame.
+_FRAME_ARGS = (f"{_C1['int64']}, int64, int64, int64, {_C1['int8']}, {_C1['int32']}, "
+               f"{_C2['float64']}, {_C2['int64']}, {_C2['int32']}, {_C1['float64']}")
 RECORD = KernelSignature.parse("primitive set-up", (
     f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
     f"{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, "
-    f"{_C1['float64']}, "
-    f"int64, int64, {_C1['int64']}, int64, int64, int64, {_C1['int8']}, {_C1['int32']}, "
-    f"{_C2['float64']}, {_C2['int64']}, {_C2['int32']}, {_C1['float64']})"))
+    f"{_C1['float64']}, int64, int64, {_FRAME_ARGS}, int64, int64)"))
+LINE_SETUP = KernelSignature.parse("line set-up", (
+    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
+    f"{_C2['int64']}, int64, int64, float64, {_C1['float64']}, int64, int64, {_FRAME_ARGS})"))
+POINT_SETUP = KernelSignature.parse("point set-up", (
+    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
+    f"{_C1['int64']}, int64, int64, {_C1['float64']}, int64, int64, {_FRAME_ARGS})"))
 _vertex = VERTEX.call
 _triangles = TRIANGLES.call
 _lines = LINES.call
 _points = POINTS.call
 _record = RECORD.call
+_line_setup = LINE_SETUP.call
+_point_setup = POINT_SETUP.call
 
 #: Entry points in ``links`` (:func:`link`).
 LINK_VERTEX = 0
@@ -69,6 +79,8 @@ LINK_RECORD = 4
 LINK_CLIP_TRIANGLES = 5
 LINK_CLIP_LINES = 6
 LINK_LIGHT = 7
+LINK_LINE_SETUP = 8
+LINK_POINT_SETUP = 9
 
 
 @njit(cache=True, error_model="numpy")
@@ -97,14 +109,15 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
                                             edges)
 
 
-N_LINKS = 8
+N_LINKS = 10
 
 
-def link(out: np.ndarray, kind: int, lighting: bool) -> None:
+def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = ()) -> None:
     """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
     (0 points, 1 lines, 2 triangles) calls, with lighting or not, compiling
     them on first use: a program that draws no lines never compiles the line
-    stage, one that never lights never compiles lighting."""
+    stage, one that never lights never compiles lighting.  ``runs`` holds 0
+    and/or 1 when a triangle draw also makes points or lines (glPolygonMode)."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
     if lighting:
         out[LINK_LIGHT] = LIGHT_PASS.address(light_pass)
@@ -117,6 +130,10 @@ def link(out: np.ndarray, kind: int, lighting: bool) -> None:
     else:
         out[LINK_TRIANGLES] = TRIANGLES.address(triangle_stage)
         out[LINK_CLIP_TRIANGLES] = CLIP_TRIANGLES.address(clip_triangles)
+    if kind == 0 or 0 in runs:
+        out[LINK_POINT_SETUP] = POINT_SETUP.address(record_points)
+    if kind == 1 or 1 in runs:
+        out[LINK_LINE_SETUP] = LINE_SETUP.address(record_lines)
 
 
 @njit(cache=True, error_model="numpy")
@@ -186,11 +203,16 @@ def wide_line_quads(win, lines, width):
 
 @njit(cache=True, error_model="numpy")
 def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params, hs, width,
-           kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes):
+           kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes,
+           line_setup, point_setup):
     """Set up every run into the frame's arrays from primitive ``start`` and plane
     word ``pstart``; returns (primitives, plane words) written.
 
-    ``kinds_code`` holds the layout codes of (TRIANGLE, LINE, POINT).
+    ``kinds_code`` holds the layout codes of (TRIANGLE, LINE, POINT).  Runs of
+    lines and points go to :func:`record_lines` and :func:`record_points`
+    through their entry points ``line_setup`` and ``point_setup``
+    (:data:`LINE_SETUP`, :data:`POINT_SETUP`): a program that draws only
+    triangles never compiles them.
     """
     n = 0
     w = 0
@@ -201,12 +223,11 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
         if cnt == 0:
             continue
         if kind == RUN_FILL:
-            sel = tris[s0:s0 + cnt]
             P = np.empty((cnt, 3, 2), np.float64)
             pv = np.empty((cnt, 3), np.int32)
             for i in range(cnt):
                 for j in range(3):
-                    v = sel[i, j]
+                    v = tris[s0 + i, j]
                     pv[i, j] = v
                     P[i, j, 0] = win[v, 0]
                     P[i, j, 1] = win[v, 1]
@@ -214,43 +235,57 @@ def record(win, attrs, flat, tris, lines, points, runs, line_width, point_params
                                    start + n, pstart + w, kinds, states, geoms, infos, boxes,
                                    planes)
         elif kind == RUN_LINES:
-            sel = lines[s0:s0 + cnt]
-            if point_params[PP_SMOOTH] == SMOOTH_LINES:
-                sel32 = sel.astype(np.int32)
-                a, b = setup_smooth_lines(sel32, win, attrs, flat, line_width, hs, width,
-                                          kinds_code[0], state, start + n, pstart + w, kinds,
-                                          states, geoms, infos, boxes, planes)
-            elif line_width > 1.0:
-                P, pv = wide_line_quads(win, sel, line_width)
-                a, b = setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state,
-                                       start + n, pstart + w, kinds, states, geoms, infos,
-                                       boxes, planes)
-            else:
-                sel32 = np.empty((cnt, 2), np.int32)
-                for i in range(cnt):
-                    sel32[i, 0] = sel[i, 0]
-                    sel32[i, 1] = sel[i, 1]
-                a, b = setup_lines(sel32, win, attrs, flat, hs, width, kinds_code[1], state,
-                                   start + n, pstart + w, kinds, states, geoms, infos, boxes,
-                                   planes)
-        elif point_params[PP_SMOOTH] == SMOOTH_POINTS:
-            sel = points[s0:s0 + cnt].astype(np.int32)
-            a, b = setup_smooth_points(sel, win, attrs, flat, point_params, hs, width,
-                                       kinds_code[0], state, start + n, pstart + w, kinds,
-                                       states, geoms, infos, boxes, planes)
-        elif point_params[PP_SPRITE] != 0:
-            sel = points[s0:s0 + cnt].astype(np.int32)
-            a, b = setup_sprites(sel, win, attrs, flat, point_params, hs, width, kinds_code[0],
-                                 state, start + n, pstart + w, kinds, states, geoms, infos, boxes,
-                                 planes)
+            a, b = _line_setup(line_setup)(
+                win, attrs, flat, lines, s0, cnt, line_width, point_params, hs, width,
+                kinds_code, state, start + n, pstart + w, kinds, states, geoms, infos, boxes,
+                planes)
         else:
-            sel = points[s0:s0 + cnt].astype(np.int32)
-            a, b = setup_points(sel, win, attrs, point_params, hs, width, kinds_code[2], state,
-                                start + n, pstart + w, kinds, states, geoms, infos, boxes,
-                                planes)
+            a, b = _point_setup(point_setup)(
+                win, attrs, flat, points, s0, cnt, point_params, hs, width, kinds_code, state,
+                start + n, pstart + w, kinds, states, geoms, infos, boxes, planes)
         n += a
         w += b
     return n, w
+
+
+@njit(cache=True, error_model="numpy")
+def record_lines(win, attrs, flat, lines, s0, cnt, line_width, point_params, hs, width,
+                 kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes):
+    """Set up lines ``s0 .. s0 + cnt``: smooth (two triangles each, with their
+    coverage planes), wide (two triangles each) or as lines."""
+    sel = np.empty((cnt, 2), np.int32)
+    for i in range(cnt):
+        sel[i, 0] = lines[s0 + i, 0]
+        sel[i, 1] = lines[s0 + i, 1]
+    if point_params[PP_SMOOTH] == SMOOTH_LINES:
+        return setup_smooth_lines(sel, win, attrs, flat, line_width, hs, width, kinds_code[0],
+                                  state, start, pstart, kinds, states, geoms, infos, boxes,
+                                  planes)
+    if line_width > 1.0:
+        P, pv = wide_line_quads(win, sel, line_width)
+        return setup_triangles(P, pv, win, attrs, flat, hs, width, kinds_code[0], state, start,
+                               pstart, kinds, states, geoms, infos, boxes, planes)
+    return setup_lines(sel, win, attrs, flat, hs, width, kinds_code[1], state, start, pstart,
+                       kinds, states, geoms, infos, boxes, planes)
+
+
+@njit(cache=True, error_model="numpy")
+def record_points(win, attrs, flat, points, s0, cnt, point_params, hs, width, kinds_code, state,
+                  start, pstart, kinds, states, geoms, infos, boxes, planes):
+    """Set up points ``s0 .. s0 + cnt``: smooth, sprites (two triangles each) or
+    as points."""
+    sel = np.empty(cnt, np.int32)
+    for i in range(cnt):
+        sel[i] = points[s0 + i]
+    if point_params[PP_SMOOTH] == SMOOTH_POINTS:
+        return setup_smooth_points(sel, win, attrs, flat, point_params, hs, width,
+                                   kinds_code[0], state, start, pstart, kinds, states, geoms,
+                                   infos, boxes, planes)
+    if point_params[PP_SPRITE] != 0:
+        return setup_sprites(sel, win, attrs, flat, point_params, hs, width, kinds_code[0],
+                             state, start, pstart, kinds, states, geoms, infos, boxes, planes)
+    return setup_points(sel, win, attrs, point_params, hs, width, kinds_code[2], state, start,
+                        pstart, kinds, states, geoms, infos, boxes, planes)
 
 
 @njit(cache=True, error_model="numpy")
@@ -290,4 +325,5 @@ def draw(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, resc
         return -prims, words
     return _record(links[LINK_RECORD])(
         win, attrs, flat, tris, lines, points, runs, line_width, point_params, hs, width,
-        kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words)
+        kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, plane_words,
+        links[LINK_LINE_SETUP], links[LINK_POINT_SETUP])

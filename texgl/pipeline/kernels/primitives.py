@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .clip import clip_triangle_polygons
+from .clip import _append_rows, _side_by_side, clip_triangle_polygons
 from .link import INTERNAL, KernelSignature
 
 # glBegin modes (texgl.pipeline.modes.Primitive)
@@ -290,12 +290,8 @@ def clip_triangles(clip, attrs, tris, flags, planes):
     n = clip.shape[0]
     nv = new_clip.shape[0]
     if nv:
-        clip2 = np.empty((n + nv, 4), np.float64)
-        clip2[:n] = clip
-        clip2[n:] = new_clip
-        attrs2 = np.empty((n + nv, attrs.shape[1]), np.float32)
-        attrs2[:n] = attrs
-        attrs2[n:] = new_attrs
+        clip2 = _append_rows(clip, new_clip, nv)
+        attrs2 = _append_rows(attrs, new_attrs, nv)
     else:
         clip2 = clip
         attrs2 = attrs
@@ -401,12 +397,8 @@ def clip_lines(clip, attrs, lines, planes):
         out[r, 1] = e1
         src[r] = s
         r += 1
-    clip2 = np.empty((n + nv, 4), np.float64)
-    clip2[:n] = clip
-    clip2[n:] = new_clip[:nv]
-    attrs2 = np.empty((n + nv, k), np.float32)
-    attrs2[:n] = attrs
-    attrs2[n:] = new_attrs[:nv]
+    clip2 = _append_rows(clip, new_clip, nv)
+    attrs2 = _append_rows(attrs, new_attrs, nv)
     return clip2, attrs2, out[:r], src[:r]
 
 
@@ -498,9 +490,7 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     two = back.shape[0] == n and n > 0
     if two:
         # Two-sided lighting: the back colours ride along through clipping.
-        full = np.empty((n, base + 8), np.float32)
-        full[:, :base] = attrs
-        full[:, base:] = back
+        full = _side_by_side(attrs, back)
     else:
         full = attrs
     if rflags[RF_FLAT]:
