@@ -68,7 +68,7 @@ ROW_ZERO = 11             # a TEXTUREn whose unit has no texels reads (0, 0, 0, 
 SRC_ROWS = 12
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _clamp01(x):
     return min(max(x, _F0), _F1)
 

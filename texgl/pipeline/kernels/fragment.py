@@ -26,6 +26,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .link import INTERNAL
+
 # Mode numbers as in texgl.pipeline.modes / fragment_ops (kernels may not
 # import enums; these mirror CompareFunc, BlendFactor, BlendEquation and
 # StencilOp and are checked against them by the tests).
@@ -60,7 +62,7 @@ _F256 = np.float32(256.0)
 _DEPTH_SCALE = np.float32(16777215.0)  # (float)((1 << 24) - 1)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def float_to_ubyte(f):
     """softpipe's float -> unorm8 (util/u_math.h float_to_ubyte), in float32.
 
@@ -75,13 +77,13 @@ def float_to_ubyte(f):
     return np.uint32(np.int32(np.float32(t - _MAGIC) * _F256))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def ubyte_to_float(u):
     """softpipe's unorm8 -> float (util/u_math.h ubyte_to_float)."""
     return np.float32(np.float32(u) * _INV255)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def depth_to_uint24(z):
     """Fragment depth -> 24-bit value as sp_quad_depth_test.c convert_quad_depth.
 
@@ -97,7 +99,7 @@ def depth_to_uint24(z):
     return np.uint32(np.float32(zf * _DEPTH_SCALE))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def depth_to_uint(z, bits):
     """Fragment depth -> the depth buffer's integer (convert_quad_depth): Z24 and
     Z16 scale the float32 depth in float32, Z32_UNORM in double; all truncate."""
@@ -113,7 +115,7 @@ def depth_to_uint(z, bits):
     return np.uint32(np.float64(zf) * 4294967295.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _compare(func, a, b):
     """``a FUNC b`` (fragment value on the left, as GL states the tests)."""
     if func == _LESS:
@@ -133,7 +135,7 @@ def _compare(func, a, b):
     return False  # NEVER
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _stencil_op(op, s, ref, wmask):
     """Apply a stencil operation (spec 4.1.5) to value ``s``, honouring the write mask."""
     if op == _S_KEEP:
@@ -157,7 +159,7 @@ def _stencil_op(op, s, ref, wmask):
     return (n & wmask) | (s & ~wmask & 0xFF)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _rgb_factor(f, sc, sa, dc, da, cc, ca):
     """RGB blend factor (spec 4.1.8, table 4.2) for one channel, float32."""
     if f == _ZERO:
@@ -193,7 +195,7 @@ def _rgb_factor(f, sc, sa, dc, da, cc, ca):
     return sa if sa < t else t
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _alpha_factor(f, sa, da, ca):
     """Alpha blend factor: the colour factors use the alpha of their source,
     and SRC_ALPHA_SATURATE is 1 (spec table 4.2; sp_quad_blend.c)."""
@@ -214,7 +216,7 @@ def _alpha_factor(f, sa, da, ca):
     return np.float32(_F1 - ca)  # ONE_MINUS_CONSTANT_*
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _combine(eq, s, fs, d, fd):
     """Blend equation (spec 4.1.8); MIN and MAX ignore the factors."""
     if eq == _EQ_MIN:
@@ -230,7 +232,7 @@ def _combine(eq, s, fs, d, fd):
     return np.float32(st + dt)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _clamp01(v):
     if v > _F1:
         return _F1
@@ -239,13 +241,13 @@ def _clamp01(v):
     return _F0  # negative or NaN
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _unpack(c, k):
     """Channel ``k`` of a packed little-endian RGBA8 word, as float (ubyte_to_float)."""
     return np.float32(np.float32((c >> np.uint32(8 * k)) & np.uint32(0xFF)) * _INV255)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _pack4(o0, o1, o2, o3):
     return (float_to_ubyte(o0) | (float_to_ubyte(o1) << np.uint32(8))
             | (float_to_ubyte(o2) << np.uint32(16)) | (float_to_ubyte(o3) << np.uint32(24)))

@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit, types
 
 from .layout import (PB_CHANNELS, PB_KIND, PB_NSTOPS, PB_PARAMS, PB_PERM, PB_SIGNED, PB_STOPS)
-from .link import KernelSignature
+from .link import INTERNAL, KernelSignature
 from .noise import N_PARAMS, evaluate
 
 # Wrap codes (texgl.pipeline.modes.Wrap), as kernels/sample.py mirrors them.
@@ -60,7 +60,7 @@ PROCEDURAL_UNIT = KernelSignature("procedural textures", types.none(
     _a(types.float32, 2)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wrap(mode, u):
     """(coordinate in the unit interval, inside) for wrap ``mode`` (see the module notes)."""
     if mode == _REPEAT:
@@ -73,7 +73,7 @@ def _wrap(mode, u):
     return min(max(u, 0.0), 1.0), True
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _colormap(v, pos, cols, n, c):
     """Channel ``c`` of the colour map at value ``v`` (np.interp's rule)."""
     if v <= pos[0]:

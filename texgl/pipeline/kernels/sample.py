@@ -106,7 +106,7 @@ def fast_log2(x, table):
     return np.float32(e - 1) + table[idx]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _log2(x):
     """:func:`fast_log2` on the module's LOG2_TABLE, which Numba compiles in as a
     constant: no array argument, so no reference counting in fragment loops."""
@@ -120,25 +120,25 @@ def _log2(x):
     return np.float32(e - 1) + LOG2_TABLE[idx]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _i64(c):
     """``c`` as a run-time int64.  Numba compiles a jitted callee once per
     *literal* argument value; passing constants through this compiles it once."""
     return np.int64(c)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _ifloor(x):
     # floor(x) as an integer (exact for |x| < 2**63; the loops vectorize it).
     return np.int64(np.floor(x))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _frac(x):
     return x - np.float32(_ifloor(x))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _repeat(i, size):
     if (size & (size - 1)) == 0:
         return i & (size - 1)  # power of two: a mask, as softpipe's POT paths
@@ -149,12 +149,12 @@ def _repeat(i, size):
 # pick one per call, and the *_axis loops pick one per batch, so their inner
 # loops carry no per-texel choice of mode.
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wn_repeat(s, size):
     return _repeat(_ifloor(s * np.float32(size)), size)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wn_clamp(s, size):
     fsize = np.float32(size)
     u = s * fsize
@@ -165,7 +165,7 @@ def _wn_clamp(s, size):
     return _ifloor(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wn_clamp_to_edge(s, size):
     fsize = np.float32(size)
     u = s * fsize
@@ -176,7 +176,7 @@ def _wn_clamp_to_edge(s, size):
     return _ifloor(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wn_clamp_to_border(s, size):
     fsize = np.float32(size)
     u = s * fsize
@@ -187,7 +187,7 @@ def _wn_clamp_to_border(s, size):
     return _ifloor(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wn_mirrored_repeat(s, size):
     fsize = np.float32(size)
     flr = _ifloor(s)
@@ -217,7 +217,7 @@ def wrap_nearest(s, size, mode):
     return _wn_mirrored_repeat(s, size)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wl_repeat(s, size):
     u = s * np.float32(size) - _FHALF
     i0 = _repeat(_ifloor(u), size)
@@ -225,7 +225,7 @@ def _wl_repeat(s, size):
     return i0, i1, _frac(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wl_clamp(s, size):
     fsize = np.float32(size)
     u = min(max(s * fsize, _F0), fsize) - _FHALF
@@ -233,7 +233,7 @@ def _wl_clamp(s, size):
     return i0, i0 + 1, _frac(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wl_clamp_to_edge(s, size):
     fsize = np.float32(size)
     u = min(max(s * fsize, _F0), fsize) - _FHALF
@@ -246,7 +246,7 @@ def _wl_clamp_to_edge(s, size):
     return i0, i1, _frac(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wl_clamp_to_border(s, size):
     fsize = np.float32(size)
     u = min(max(s * fsize, np.float32(-1.0)), fsize + _FHALF) - _FHALF
@@ -254,7 +254,7 @@ def _wl_clamp_to_border(s, size):
     return i0, i0 + 1, _frac(u)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _wl_mirrored_repeat(s, size):
     fsize = np.float32(size)
     flr = _ifloor(s)
@@ -420,7 +420,7 @@ def cube_face(rx, ry, rz):
 
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0):
     """Unbiased lambda from the six derivatives (softpipe compute_lambda_*)."""
     dsdx = abs(dsdx)
@@ -443,7 +443,7 @@ def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0):
     return _log2(rho)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _lerp(a, v0, v1):
     return v0 + a * (v1 - v0)
 
@@ -453,14 +453,14 @@ def _lerp(a, v0, v1):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy")
 def level_info(blob, lvl):
     """(texel offset, width, height, depth) of table entry ``lvl`` = face * nlevels + level."""
     k = np.int64(blob[TB_LEVELS]) + 4 * lvl
     return np.int64(blob[k]), np.int64(blob[k + 1]), np.int64(blob[k + 2]), np.int64(blob[k + 3])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _code8(word, c):
     """Channel c of a packed RGBA8 code word: ``float32(code) / 255``, the value
     texgl stores for 8-bit texels (texture_format.quantize), so it is exact."""
@@ -482,7 +482,7 @@ def fetch_texel(blob, fblob, k, c, border):
     return fblob[np.int64(blob[TB_LUT]) + 256 * c + np.int64((word >> np.uint32(8 * c)) & np.uint32(0xFF))]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _index(off, w, h, d, x, y, z):
     """Texel index of (x, y, z) in a level, or -1 (the border colour) outside it."""
     if x < 0 or x >= w or y < 0 or y >= h or z < 0 or z >= d:
@@ -490,7 +490,7 @@ def _index(off, w, h, d, x, y, z):
     return off + (z * h + y) * w + x
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _gather_words(blob, ntaps, n, taps):
     """Each tap's packed code word replaces its index in ``taps`` (-1, the
     border, stays).  In ``taps`` rather than a view of ``vals``: with the two

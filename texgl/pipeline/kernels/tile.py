@@ -325,7 +325,7 @@ def _alpha_test(si, sfl, m, col, alive):
 # Blending, colour mask, write (spec 4.1.7-4.2.2)
 # --------------------------------------------------------------------------
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _mask_words(cmask):
     """The colour mask (spec 4.2.2) as the packed word's written bits, the bits kept,
     and one flag per channel."""
@@ -336,7 +336,7 @@ def _mask_words(cmask):
     return wmask, ~wmask, (cmask & 1) != 0, (cmask & 2) != 0, (cmask & 4) != 0, (cmask & 8) != 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3):
     """Write one pixel's colour (masked channels already hold dst) to the buffer and shadow."""
     color[py, px] = (_pack4(o0, o1, o2, o3) & wmask) | (color[py, px] & keep)
@@ -413,7 +413,7 @@ def _write_batch(si, sfl, m, pos, col, alive, words, color, colorf, has_alpha, l
         _store_masked(color, colorf, px, py, wmask, keep, o0, o1, o2, o3)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _logic(op, s, d):
     """Logic operation ``op`` (spec 4.1.10, table 4.3) on packed words."""
     if op == 0:
@@ -531,14 +531,14 @@ def blend_batch(si, sfl, m, pos, col, alive, color, colorf, has_alpha):
 # Varyings and derivatives (spec 3.5.1, 3.8.8)
 # --------------------------------------------------------------------------
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _ev(planes, o, j, x, y):
     """Plane j of a primitive whose planes start at ``o``: c0 + c1 x + c2 y."""
     b = o + 3 * j
     return planes[b] + planes[b + 1] * x + planes[b + 2] * y
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _varying(planes, o, flat, c, x, y, inv):
     """Column c at the pixel: plane 2 + c over plane 0, or its flat value."""
     if (flat >> c) & 1:
@@ -546,7 +546,7 @@ def _varying(planes, o, flat, c, x, y, inv):
     return np.float32(_ev(planes, o, 2 + c, x, y) * inv)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _corner(planes, o, flat, c, x, y, iw):
     if (flat >> c) & 1:
         return planes[o + 3 * (2 + c)]
@@ -924,7 +924,7 @@ def _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, 
             src[ROW_PREVIOUS, c, i] = src[ROW_PRIMARY, c, i]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _depth_texels(mode, compare, m, r_in, q_in, out):
     """A depth texture's texels (ARB_depth_texture, ARB_shadow; GL 1.4 3.8.14), as
     softpipe's sample_compare and the state tracker's swizzle give them: with
@@ -949,7 +949,7 @@ def _depth_texels(mode, compare, m, r_in, q_in, out):
             out[3, i] = v if mode == 2 else _F1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _source_row(si, u, nunits, code):
     """The row of the combiner's source buffer that argument source ``code`` names."""
     if code == SRC_PREVIOUS:
@@ -1153,7 +1153,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
                 m = 0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _single(po, m):
     """Whether the batch's fragments all come from one primitive."""
     return po[0] == po[m - 1]
