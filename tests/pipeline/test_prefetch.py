@@ -43,6 +43,9 @@ def test_an_empty_cache_compiles_the_back_end_in_a_helper_once(tmp_path):
     assert "helper True" in out and "status 0" in out
     assert list(tmp_path.rglob(prefetch._MARKER)), "the helper wrote no marker"
     assert not list(tmp_path.rglob(prefetch._LOCK)), "the helper left its lock"
+    assert not list(tmp_path.rglob(".unit-*.lock")), "the helper left a unit's lock"
+    done = {p.name for p in tmp_path.rglob(".unit-*.done")}
+    assert done == {f".unit-{u.replace(' ', '-')}.done" for u in prefetch.UNITS}
     # Compiled: the next process starts no helper.
     assert "helper False" in _run(tmp_path)
 
@@ -80,3 +83,65 @@ def test_an_old_or_dead_lock_is_taken_over(tmp_path):
     os.utime(lock, (old, old))                  # ... until it is older than the wait limit
     assert prefetch._take(lock)
     assert not list(tmp_path.glob("*.tmp"))
+
+
+def _sharing_cache(tmp_path, monkeypatch):
+    """A cold cache with a live helper (pretended), and no unit compiled yet."""
+    monkeypatch.setenv("TEXGL_CACHE_DIR", str(tmp_path))
+    from texgl import _cache
+    monkeypatch.setitem(_cache._state, "dir", None)
+    monkeypatch.setitem(prefetch._state, "held", None)
+    monkeypatch.setattr(prefetch, "_helper_running", lambda lock: True)
+    compiled = []
+    monkeypatch.setattr(prefetch, "_compile_unit", compiled.append)
+    return compiled
+
+
+def _finish_later(done, lock, seconds=0.3):
+    """What the pretended helper does when its unit is compiled."""
+    import threading
+
+    def finish():
+        done.touch()
+        lock.unlink()
+    t = threading.Timer(seconds, finish)
+    t.start()
+    return t
+
+
+def test_the_first_flush_compiles_the_units_nobody_has_claimed(tmp_path, monkeypatch):
+    compiled = _sharing_cache(tmp_path, monkeypatch)
+    shader_done, shader_lock = prefetch._unit_paths("shader")
+    shader_lock.write_text(prefetch._lock_text(os.getpid()))     # the helper is on it
+    timer = _finish_later(shader_done, shader_lock)
+    prefetch._share_back_end()
+    timer.join()
+    # Taken from the other end of the helper's list; the shader was waited for.
+    assert compiled == ["texture sampling", "texture filtering"]
+    assert shader_done.exists()
+    # "tiles" is compiled by the frame itself: held until it has run.
+    tiles_done, tiles_lock = prefetch._unit_paths("tiles")
+    assert prefetch._state["held"] == (tiles_done, tiles_lock) and tiles_lock.exists()
+    prefetch.frame_done()
+    assert tiles_done.exists() and not tiles_lock.exists()
+    assert not list(tmp_path.rglob(".unit-*.lock"))
+
+
+def test_a_front_end_unit_the_helper_compiles_is_waited_for(tmp_path, monkeypatch):
+    _sharing_cache(tmp_path, monkeypatch)
+    done, lock = prefetch._unit_paths("triangle clipping")
+    lock.write_text(prefetch._lock_text(os.getpid()))
+    timer = _finish_later(done, lock)
+    calls = []
+    prefetch._guard("triangle clipping", lambda: calls.append(done.exists()))
+    timer.join()
+    assert calls == [True]                      # compiled (loaded) after the helper's
+    # Unclaimed: compiled here, and marked for the helper.
+    done.unlink()
+    calls.clear()
+    prefetch._guard("triangle clipping", lambda: calls.append(lock.exists()))
+    assert calls[0] is True and done.exists() and not lock.exists()
+    # Not a shared unit: just compiled.
+    calls.clear()
+    prefetch._guard("line stage", lambda: calls.append("line"))
+    assert calls == ["line"] and not prefetch._unit_paths("line stage")[0].exists()

@@ -6,18 +6,25 @@ tile back end's (at the first flush).  Numba compiles one function at a
 time per process, but the two sets share nothing since stages call each
 other through addresses (kernels/link.py), so :func:`start` -- called when
 a context is created -- starts ``python -m texgl.pipeline.prefetch``, which
-compiles the back end into the shared cache while this process goes on;
-the first flush calls :func:`wait`, then loads the back end from the cache.
+compiles the back end into the shared cache while this process goes on.
 
-Only one process per cache compiles the back end: a lock file next to the
-compiled kernels, created atomically, names the host and process id of the
-helper; other processes (Dask workers, parallel test runs) wait for it
-instead of compiling the same kernels.  A lock whose process is gone, or one
-older than :data:`WAIT_LIMIT`, is stale and taken over.  The helper checks
-that it compiles into the same kernel tree before it writes the marker.  A marker file says the back end is compiled; with it present,
-:func:`start` costs one ``stat``.  ``TEXGL_PREFETCH=0`` turns all of this off
-(the back end then compiles at the first flush, in the process itself), as
-does a machine with one CPU.
+The back end is compiled in :data:`UNITS` (the shader, the tile kernel,
+level filtering, sampling), each claimed by a lock file and marked done by
+a marker file next to the compiled kernels.  The helper takes them in
+order; the first flush (:func:`wait`) compiles, from the other end, the
+units nobody has claimed yet, so both processes work until the back end is
+built, then waits for the units the helper is still compiling and loads
+them from the cache.
+
+Only one helper per cache runs: a lock file, created atomically, names the
+host and process id of the helper; other processes (Dask workers, parallel
+test runs) share its units instead of starting their own.  A lock whose
+process is gone, or one older than :data:`WAIT_LIMIT`, is stale and taken
+over.  The helper checks that it compiles into the same kernel tree before
+it writes the marker.  A marker file says the back end is compiled; with it
+present, :func:`start` costs one ``stat``.  ``TEXGL_PREFETCH=0`` turns all
+of this off (the back end then compiles at the first flush, in the process
+itself), as does a machine with one CPU.
 """
 
 from __future__ import annotations
@@ -36,7 +43,16 @@ WAIT_LIMIT = 900.0
 _MARKER = ".tile-kernels-compiled"
 _LOCK = ".tile-kernels-compiling"
 
-_state = {"started": False, "proc": None, "waited": False}
+#: The compile units the helper takes, in order: the front end's clipping
+#: (needed last by the first draw, which waits for it), then the back end,
+#: the largest first (the first flush takes those from the other end).
+#: "tiles" is binning and the tile kernel, which the first flush compiles by
+#: running its frame.
+UNITS = ("triangle clipping", "shader", "tiles", "texture filtering", "texture sampling")
+_FRONT_UNITS = UNITS[:1]
+_BACK_UNITS = UNITS[1:]
+
+_state = {"started": False, "proc": None, "waited": False, "held": None}
 _WAIT_LOCK = threading.Lock()
 
 
@@ -57,6 +73,8 @@ def start() -> None:
     if _state["started"] or not _enabled():
         return
     _state["started"] = True
+    from .kernels import link
+    link.COMPILE_GUARD = _guard                 # a helper may share the front end's units
     try:
         marker, lock = _paths()
         if marker.exists() or not _take(lock):
@@ -136,43 +154,136 @@ def _stale(lock: Path) -> bool:
 
 
 def wait() -> None:
-    """Before the first flush: let a helper that compiles the back end finish."""
+    """Before the first flush: compile the back-end units a helper has not started
+    (the helper takes the others), then wait for the ones it is compiling.  The
+    frame's own run compiles "tiles" when nobody has; :func:`frame_done` then
+    marks it done."""
     if _state["waited"] or not _enabled():
         return
     with _WAIT_LOCK:                            # every thread waits for the same helper
         if _state["waited"]:
             return
         try:
-            _wait_for_helper()
+            _share_back_end()
         finally:
             _state["waited"] = True
 
 
-def _wait_for_helper() -> None:
-    proc = _state["proc"]
-    if proc is not None:
-        if proc.poll() is None:
-            _say_waiting()
-        try:
-            proc.wait(timeout=WAIT_LIMIT)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-        return
+def frame_done() -> None:
+    """After the first flush: release the "tiles" unit if this process compiled it."""
+    held = _state["held"]
+    if held is not None:
+        _state["held"] = None
+        done, lock = held
+        done.touch()
+        lock.unlink(missing_ok=True)
+
+
+def _share_back_end() -> None:
     try:
         marker, lock = _paths()
     except OSError:
         return
+    if marker.exists() or not _helper_running(lock):
+        return                                  # compiled, or nobody to share with
+    for name in reversed(_BACK_UNITS):
+        if name != "tiles":
+            _compile_unit_if_free(name)
+    done, unit_lock = _unit_paths(name="tiles")
+    if not done.exists() and _take(unit_lock):
+        _state["held"] = (done, unit_lock)      # this flush compiles it
+    for name in _BACK_UNITS:
+        if _state["held"] != _unit_paths(name):
+            _wait_for_unit(name)
+
+
+def _wait_for_unit(name: str) -> None:
+    """Wait while another process compiles unit ``name`` (until it is done, or
+    its compiler died: then it compiles here, at first use)."""
+    done, lock = _unit_paths(name)
     said = False
     t0 = time.monotonic()
-    while lock.exists() and not marker.exists() and time.monotonic() - t0 < WAIT_LIMIT:
+    while lock.exists() and not done.exists() and time.monotonic() - t0 < WAIT_LIMIT:
         if _stale(lock):
-            lock.unlink(missing_ok=True)        # its compiler died: compile here
-            return
+            break
         if not said:
             _say_waiting()
             said = True
-        time.sleep(0.2)
+        time.sleep(0.05)
+
+
+def _guard(name: str, compile) -> None:
+    """kernels/link.py's COMPILE_GUARD: a front-end unit the helper compiles is
+    waited for, then loaded from the cache; one it has not claimed is claimed
+    and compiled here."""
+    if name in _FRONT_UNITS and _sharing():
+        if not _compile_unit_if_free(name, compile):
+            _wait_for_unit(name)
+    compile()
+
+
+def _sharing() -> bool:
+    try:
+        marker, lock = _paths()
+    except OSError:
+        return False
+    return not marker.exists() and _helper_running(lock)
+
+
+def _helper_running(lock: Path) -> bool:
+    """Whether a helper is compiling the back end: this process's, or (its lock
+    held) another one's; a dead helper's lock is removed."""
+    proc = _state["proc"]
+    if proc is not None:
+        return proc.poll() is None
+    if not lock.exists():
+        return False
+    if _stale(lock):
+        lock.unlink(missing_ok=True)            # its compiler died: compile here
+        return False
+    return True
+
+
+def _unit_paths(name: str) -> tuple[Path, Path]:
+    from .. import _cache
+    d = _cache.numba_cache_dir(create=True)
+    stem = ".unit-" + name.replace(" ", "-")
+    return d / f"{stem}.done", d / f"{stem}.lock"
+
+
+def _compile_unit_if_free(name: str, compile=None) -> bool:
+    """Compile unit ``name`` (``compile()``, or :func:`_compile_unit`) unless it is
+    compiled or another process compiles it."""
+    done, lock = _unit_paths(name)
+    if done.exists() or not _take(lock):
+        return False
+    try:
+        if compile is None:
+            _compile_unit(name)
+        else:
+            compile()
+        done.touch()
+    finally:
+        lock.unlink(missing_ok=True)
+    return True
+
+
+def _compile_unit(name: str) -> None:
+    from .kernels import primitives, sample, tile
+    if name == "triangle clipping":
+        primitives.CLIP_TRIANGLES.address(primitives.clip_triangles)
+    elif name == "shader":
+        tile.SHADE.address(tile._shade_batch)
+    elif name == "texture filtering":
+        sample.levels_address()
+    elif name == "texture sampling":
+        sample.SAMPLE_UNIT.address(sample.sample_unit)
+    else:                                       # "tiles": a cleared frame runs them
+        import texgl
+        from texgl import GL
+        texgl.Context(8, 8)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+        GL.glFinish()
 
 
 def _say_waiting() -> None:
@@ -191,17 +302,9 @@ os.register_at_fork(after_in_child=_forget_helper)
 
 
 def _compile_back_end() -> None:
-    """What the helper compiles: the tile kernels with the shader, and texture sampling."""
-    import numpy as np
-
-    import texgl
-    from texgl import GL
-    from .kernels import tile
-
-    texgl.Context(8, 8)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
-    GL.glFinish()                 # binning, the tile kernel and the shader
-    tile.link_texturing(np.zeros(tile.N_LINKS, np.int64))
+    """What the helper compiles: every unit nobody else has claimed, in order."""
+    for name in UNITS:
+        _compile_unit_if_free(name)
 
 
 def _main(argv: list[str]) -> int:

@@ -298,6 +298,13 @@ class Scene:
             self._count_samples([])
             return
         prefetch.wait()        # a helper may be compiling the kernels below (prefetch.py)
+        try:
+            self._run(flush)
+        finally:
+            prefetch.frame_done()
+
+    def _run(self, flush: bool) -> None:
+        """Bin the frame's primitives and run its tiles on lanes of threads."""
         fb = self.fb
         nthreads = numba.get_num_threads()
         bin_start, bin_items, lane_start, lane_tiles, pixels = bin_primitives(
@@ -317,7 +324,8 @@ class Scene:
         config[CFG_FLAGS] |= L.FB_SKIP_SHADOW if skip_shadow else 0
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, config)
         tex = self._texture_list()
-        shaders = np.full(self.n_states, SHADE.address(_shade_batch), np.int64)
+        shaders = np.full(self.n_states, SHADE.address(_shade_batch) if self.n_states else 0,
+                          np.int64)
         link = _links(self)
         futures = []
         samples = []           # each lane counts query samples into its own row

@@ -26,6 +26,34 @@ def _tile_range(box, tile, height, ntx, nty):
     return tx0, tx1, ty0, ty1
 
 
+@njit(cache=True, **INTERNAL)
+def _by_cost(cost):
+    """Tile numbers, highest ``cost`` first, ties in tile order (a bottom-up merge
+    sort: np.argsort would compile Numba's quicksort, seconds on an empty cache)."""
+    n = cost.shape[0]
+    order = np.empty(n, np.int64)
+    for i in range(n):
+        order[i] = i
+    tmp = np.empty(n, np.int64)
+    width = 1
+    while width < n:
+        for lo in range(0, n, 2 * width):
+            mid = min(lo + width, n)
+            hi = min(lo + 2 * width, n)
+            a = lo
+            b = mid
+            for k in range(lo, hi):
+                if a < mid and (b >= hi or cost[order[a]] >= cost[order[b]]):
+                    tmp[k] = order[a]
+                    a += 1
+                else:
+                    tmp[k] = order[b]
+                    b += 1
+        order, tmp = tmp, order
+        width *= 2
+    return order
+
+
 @njit(cache=True)
 def bin_primitives(boxes, n, tile, height, ntx, nty, nlanes):
     """Bins of the first ``n`` primitives and the lanes' tile lists.
@@ -52,7 +80,9 @@ def bin_primitives(boxes, n, tile, height, ntx, nty, nlanes):
     for t in range(ntiles):
         counts[t + 1] += counts[t]
     items = np.empty(counts[ntiles], np.int32)
-    fill = counts[:ntiles].copy()
+    fill = np.empty(ntiles, np.int64)
+    for t in range(ntiles):
+        fill[t] = counts[t]
     for p in range(n):
         tx0, tx1, ty0, ty1 = _tile_range(boxes[p], tile, height, ntx, nty)
         for ty in range(ty0, ty1):
@@ -65,7 +95,7 @@ def bin_primitives(boxes, n, tile, height, ntx, nty, nlanes):
     for t in range(ntiles):
         if counts[t + 1] > counts[t]:
             busy += 1
-    order = np.argsort(-cost)
+    order = _by_cost(cost)
     lane_of = np.empty(busy, np.int64)
     tiles = np.empty(busy, np.int64)
     load = np.zeros(nlanes, np.float64)
@@ -88,9 +118,14 @@ def bin_primitives(boxes, n, tile, height, ntx, nty, nlanes):
     for lane in range(nlanes):
         lane_start[lane + 1] += lane_start[lane]
     lane_tiles = np.empty(busy, np.int64)
-    pos = lane_start[:nlanes].copy()
+    pos = np.empty(nlanes, np.int64)
+    for lane in range(nlanes):
+        pos[lane] = lane_start[lane]
     for j in range(busy):
         lane = lane_of[j]
         lane_tiles[pos[lane]] = tiles[j]
         pos[lane] += 1
-    return counts, items, lane_start, lane_tiles, cost.sum()
+    pixels = 0.0
+    for t in range(ntiles):
+        pixels += cost[t]
+    return counts, items, lane_start, lane_tiles, pixels

@@ -41,6 +41,12 @@ warnings.filterwarnings("ignore", message="First-class function type feature is 
 INTERNAL = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
 
 
+#: ``guard(name, compile)``, when set, runs every stage's first compile in this
+#: process (``compile()``): pipeline/prefetch.py shares them with a helper
+#: process on an empty cache.
+COMPILE_GUARD = None
+
+
 class KernelSignature:
     """The argument types of a stage called through its address.
 
@@ -72,7 +78,10 @@ class KernelSignature:
             if not hasattr(dispatcher, "compile"):
                 raise RuntimeError(f"texgl: the {self.name} kernel is not compiled: texgl needs "
                                    "Numba's JIT (is NUMBA_DISABLE_JIT set?)")
-            dispatcher.compile(self.signature.args)
+            if COMPILE_GUARD is None:
+                dispatcher.compile(self.signature.args)
+            else:
+                COMPILE_GUARD(self.name, lambda: dispatcher.compile(self.signature.args))
             addr = _get_jit_address(dispatcher, self.signature)
             if addr <= 0:
                 raise RuntimeError(f"texgl: no entry point for the {self.name} kernel")

@@ -158,7 +158,7 @@ def assemble_triangles(modes, starts, edges):
         total += triangle_count(modes[i], starts[i + 1] - starts[i])
     tris = np.empty((total, 3), np.int64)
     flags = np.empty((total, 3), np.bool_)
-    t = 0
+    t = np.int64(0)                 # not a literal 0: _triangles_of compiles once
     for i in range(modes.shape[0]):
         t += _triangles_of(modes[i], starts[i + 1] - starts[i], starts[i], tris, flags, t, edges)
     return tris, flags
