@@ -92,6 +92,7 @@ def _sharing_cache(tmp_path, monkeypatch):
     monkeypatch.setitem(_cache._state, "dir", None)
     monkeypatch.setitem(prefetch._state, "held", None)
     monkeypatch.setattr(prefetch, "_helper_running", lambda lock: True)
+    monkeypatch.setattr(prefetch, "_enabled", lambda: True)
     compiled = []
     monkeypatch.setattr(prefetch, "_compile_unit", compiled.append)
     return compiled
@@ -114,7 +115,7 @@ def test_the_first_flush_compiles_the_units_nobody_has_claimed(tmp_path, monkeyp
     shader_done, shader_lock = prefetch._unit_paths("shader")
     shader_lock.write_text(prefetch._lock_text(os.getpid()))     # the helper is on it
     timer = _finish_later(shader_done, shader_lock)
-    prefetch._share_back_end()
+    prefetch._share_back_end(prefetch._BACK_UNITS)
     timer.join()
     # Taken from the other end of the helper's list; the shader was waited for.
     assert compiled == ["texture sampling", "texture filtering"]
@@ -145,3 +146,19 @@ def test_a_front_end_unit_the_helper_compiles_is_waited_for(tmp_path, monkeypatc
     calls.clear()
     prefetch._guard("line stage", lambda: calls.append("line"))
     assert calls == ["line"] and not prefetch._unit_paths("line stage")[0].exists()
+
+
+def test_an_untextured_first_flush_leaves_sampling_to_the_helper(tmp_path, monkeypatch):
+    compiled = _sharing_cache(tmp_path, monkeypatch)
+    for name in ("shader",):
+        prefetch._unit_paths(name)[0].touch()
+    monkeypatch.setitem(prefetch._state, "waited", False)
+    prefetch.wait(texturing=False)
+    assert compiled == []                       # the shader is done; tiles: this frame
+    prefetch.frame_done()
+    assert prefetch._unit_paths("tiles")[0].exists()
+    # A later textured frame claims sampling at its first compile (kernels/link.py).
+    calls = []
+    prefetch._guard("texture sampling", lambda: calls.append(
+        prefetch._unit_paths("texture sampling")[1].exists()))
+    assert calls[0] is True and prefetch._unit_paths("texture sampling")[0].exists()

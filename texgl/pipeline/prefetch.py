@@ -49,8 +49,11 @@ _LOCK = ".tile-kernels-compiling"
 #: "tiles" is binning and the tile kernel, which the first flush compiles by
 #: running its frame.
 UNITS = ("triangle clipping", "shader", "tiles", "texture filtering", "texture sampling")
-_FRONT_UNITS = UNITS[:1]
 _BACK_UNITS = UNITS[1:]
+#: The units compiled through kernels/link.py (all but "tiles"), and those
+#: this process is compiling.
+_SHARED = frozenset(UNITS) - {"tiles"}
+_CLAIMED = set()
 
 _state = {"started": False, "proc": None, "waited": False, "held": None}
 _WAIT_LOCK = threading.Lock()
@@ -153,9 +156,10 @@ def _stale(lock: Path) -> bool:
     return False
 
 
-def wait() -> None:
-    """Before the first flush: compile the back-end units a helper has not started
-    (the helper takes the others), then wait for the ones it is compiling.  The
+def wait(texturing: bool = True) -> None:
+    """Before the first flush: compile the back-end units it needs (sampling and
+    filtering only when it textures) that a helper has not started -- the
+    helper takes the others -- then wait for the ones it is compiling.  The
     frame's own run compiles "tiles" when nobody has; :func:`frame_done` then
     marks it done."""
     if _state["waited"] or not _enabled():
@@ -164,7 +168,8 @@ def wait() -> None:
         if _state["waited"]:
             return
         try:
-            _share_back_end()
+            if _sharing():
+                _share_back_end(_BACK_UNITS if texturing else _BACK_UNITS[:2])
         finally:
             _state["waited"] = True
 
@@ -179,20 +184,14 @@ def frame_done() -> None:
         lock.unlink(missing_ok=True)
 
 
-def _share_back_end() -> None:
-    try:
-        marker, lock = _paths()
-    except OSError:
-        return
-    if marker.exists() or not _helper_running(lock):
-        return                                  # compiled, or nobody to share with
-    for name in reversed(_BACK_UNITS):
+def _share_back_end(units: tuple) -> None:
+    for name in reversed(units):
         if name != "tiles":
             _compile_unit_if_free(name)
-    done, unit_lock = _unit_paths(name="tiles")
-    if not done.exists() and _take(unit_lock):
-        _state["held"] = (done, unit_lock)      # this flush compiles it
-    for name in _BACK_UNITS:
+    done, lock = _unit_paths("tiles")
+    if not done.exists() and _take(lock):
+        _state["held"] = (done, lock)           # this flush compiles it
+    for name in units:
         if _state["held"] != _unit_paths(name):
             _wait_for_unit(name)
 
@@ -213,10 +212,11 @@ def _wait_for_unit(name: str) -> None:
 
 
 def _guard(name: str, compile) -> None:
-    """kernels/link.py's COMPILE_GUARD: a front-end unit the helper compiles is
-    waited for, then loaded from the cache; one it has not claimed is claimed
-    and compiled here."""
-    if name in _FRONT_UNITS and _sharing():
+    """kernels/link.py's COMPILE_GUARD: a unit another process compiles is waited
+    for, then loaded from the cache; one nobody has claimed is claimed and
+    compiled here (a frame's sampling after an untextured first frame, the
+    first draw's triangle clipping)."""
+    if name in _SHARED and name not in _CLAIMED and _sharing():
         if not _compile_unit_if_free(name, compile):
             _wait_for_unit(name)
     compile()
@@ -257,6 +257,7 @@ def _compile_unit_if_free(name: str, compile=None) -> bool:
     done, lock = _unit_paths(name)
     if done.exists() or not _take(lock):
         return False
+    _CLAIMED.add(name)
     try:
         if compile is None:
             _compile_unit(name)
@@ -264,6 +265,7 @@ def _compile_unit_if_free(name: str, compile=None) -> bool:
             compile()
         done.touch()
     finally:
+        _CLAIMED.discard(name)
         lock.unlink(missing_ok=True)
     return True
 

@@ -297,7 +297,7 @@ class Scene:
         if self.n == 0:
             self._count_samples([])
             return
-        prefetch.wait()        # a helper may be compiling the kernels below (prefetch.py)
+        prefetch.wait(_texturing(self))   # a helper may be compiling the kernels below
         try:
             self._run(flush)
         finally:
