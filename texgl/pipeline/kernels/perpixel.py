@@ -39,7 +39,7 @@ import numpy as np
 from numba import njit, types
 
 from .layout import (F_LIGHTS, F_MATS, F_MODEL_AMBIENT, MAX_LIGHTS, S_LFLAGS, S_LIGHTS_I)
-from .link import INTERNAL, KernelSignature
+from .link import KernelSignature
 from .vertex import LFLAGS, LG_TWO_SIDE, LIGHT_F, LIGHT_I, MAT_F, light_point
 
 # The state row reserves these sizes (kernels/layout.py).
@@ -61,7 +61,7 @@ LIGHT_FRAGMENTS = KernelSignature("per-fragment lighting", types.none(
     types.boolean, _a(types.float32, 2), _a(types.float32, 2)))
 
 
-@njit(cache=True, error_model="numpy", **INTERNAL)
+@njit(cache=True, inline="always")
 def _perturb(nx, ny, nz, tex, dpos, dst, i):
     """The normal map's normal at fragment i in the cotangent frame (module notes)."""
     tx = tex[0, i] * _F2 - _F1

@@ -420,7 +420,7 @@ def cube_face(rx, ry, rz):
 
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, inline="always")
 def compute_lambda(target, dsdx, dtdx, drdx, dsdy, dtdy, drdy, w0, h0, d0):
     """Unbiased lambda from the six derivatives (softpipe compute_lambda_*)."""
     dsdx = abs(dsdx)
