@@ -598,13 +598,14 @@ def raster_position(position: np.ndarray, record: np.ndarray, params: DrawParams
 
 _LINKS = np.zeros(FE.N_LINKS, np.int64)
 _LINKED_KINDS = set()
+_FILLED = (PolygonMode.FILL, PolygonMode.FILL)
 
 
 def _links(kind: int, params: DrawParams) -> np.ndarray:
     """The front end's entry points for draws of ``kind`` under ``params``
     (kernels/frontend.link: compiled the first time they are needed)."""
     runs = ()
-    if kind == 2:
+    if kind == 2 and params.polygon_mode != _FILLED:
         # Polygons in glPolygonMode GL_POINT / GL_LINE become runs of points / lines.
         runs = tuple(sorted({0 if m == PolygonMode.POINT else 1
                              for m in params.polygon_mode if m != PolygonMode.FILL}))

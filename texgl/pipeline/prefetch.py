@@ -8,13 +8,15 @@ other through addresses (kernels/link.py), so :func:`start` -- called when
 a context is created -- starts ``python -m texgl.pipeline.prefetch``, which
 compiles the back end into the shared cache while this process goes on.
 
-The back end is compiled in :data:`UNITS` (the shader, the tile kernel,
-level filtering, sampling), each claimed by a lock file and marked done by
-a marker file next to the compiled kernels.  The helper takes them in
-order; the first flush (:func:`wait`) compiles, from the other end, the
-units nobody has claimed yet, so both processes work until the back end is
-built, then waits for the units the helper is still compiling and loads
-them from the cache.
+The work is split in :data:`UNITS` (the front end's triangle clipping, then
+the shader, the tile kernel, level filtering, sampling), each claimed by a
+lock file and marked done by a marker file next to the compiled kernels.
+The helper takes them in order.  The first draw waits for the helper's
+triangle clipping (kernels/link.py ``COMPILE_GUARD``, :func:`_guard`); the
+first flush (:func:`wait`) compiles, from the other end, the back-end units
+nobody has claimed yet, so both processes work until the back end is built,
+then waits for the units the helper is still compiling and loads them from
+the cache.
 
 Only one helper per cache runs: a lock file, created atomically, names the
 host and process id of the helper; other processes (Dask workers, parallel
@@ -192,7 +194,7 @@ def _share_back_end(units: tuple) -> None:
     if not done.exists() and _take(lock):
         _state["held"] = (done, lock)           # this flush compiles it
     for name in units:
-        if _state["held"] != _unit_paths(name):
+        if name != "tiles" or _state["held"] is None:
             _wait_for_unit(name)
 
 

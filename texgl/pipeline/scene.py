@@ -324,6 +324,7 @@ class Scene:
         config[CFG_FLAGS] |= L.FB_SKIP_SHADOW if skip_shadow else 0
         fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, config)
         tex = self._texture_list()
+        # A frame of clears only needs no shader (the helper's "tiles" unit, prefetch.py).
         shaders = np.full(self.n_states, SHADE.address(_shade_batch) if self.n_states else 0,
                           np.int64)
         link = _links(self)

@@ -48,20 +48,20 @@ LINES = KernelSignature.parse("line stage", (
 POINTS = KernelSignature.parse("point stage", (
     f"{_RUNS}({_C1['int64']}, {_C2['float64']}, {_C2['float32']}, {_C2['float64']}, "
     f"{_C1['float64']}, {_C1['float64']})"))
-# (kinds_code, state, start, pstart, kinds, states, geoms, infos, boxes, planes): where
-# a set-up writes in the frame.
+# A set-up returns (primitives, plane words) written, reads (win, attrs, flat)
+# and writes the frame at (kinds_code, state, start, pstart, kinds, states,
+# geoms, infos, boxes, planes).
+_SETUP = f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
 _FRAME_ARGS = (f"{_C1['int64']}, int64, int64, int64, {_C1['int8']}, {_C1['int32']}, "
                f"{_C2['float64']}, {_C2['int64']}, {_C2['int32']}, {_C1['float64']}")
 RECORD = KernelSignature.parse("primitive set-up", (
-    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
-    f"{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, "
+    f"{_SETUP}{_C2['int64']}, {_C2['int64']}, {_C1['int64']}, {_C2['int64']}, float64, "
     f"{_C1['float64']}, int64, int64, {_FRAME_ARGS}, int64, int64)"))
 LINE_SETUP = KernelSignature.parse("line set-up", (
-    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
-    f"{_C2['int64']}, int64, int64, float64, {_C1['float64']}, int64, int64, {_FRAME_ARGS})"))
+    f"{_SETUP}{_C2['int64']}, int64, int64, float64, {_C1['float64']}, int64, int64, "
+    f"{_FRAME_ARGS})"))
 POINT_SETUP = KernelSignature.parse("point set-up", (
-    f"UniTuple(int64, 2)({_C2['float64']}, {_C2['float32']}, {_C1['boolean']}, "
-    f"{_C1['int64']}, int64, int64, {_C1['float64']}, int64, int64, {_FRAME_ARGS})"))
+    f"{_SETUP}{_C1['int64']}, int64, int64, {_C1['float64']}, int64, int64, {_FRAME_ARGS})"))
 _vertex = VERTEX.call
 _triangles = TRIANGLES.call
 _lines = LINES.call
