@@ -299,8 +299,8 @@ def wrap_linear(s, size, mode):
     return _wl_mirrored_repeat(s, size)
 
 
-@njit(cache=True, error_model="numpy")
-def wrap_nearest_axis(mode, coord, n, size, uniform, out):
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _wrap_nearest_axis(mode, coord, n, size, uniform, out):
     """``out[i] = wrap_nearest(coord[i], size[i], mode)`` for i < n; ``uniform``:
     every size[i] is size[0] (one level), which lets the loops vectorize."""
     if uniform:
@@ -343,10 +343,10 @@ def wrap_nearest_axis(mode, coord, n, size, uniform, out):
             out[i] = _wn_mirrored_repeat(coord[i], size[i])
 
 
-@njit(cache=True, error_model="numpy")
-def wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _wrap_linear_axis(mode, coord, n, size, uniform, i0, i1, weight):
     """``i0[i], i1[i], weight[i] = wrap_linear(coord[i], size[i], mode)`` for i < n;
-    ``uniform`` as in :func:`wrap_nearest_axis`."""
+    ``uniform`` as in :func:`_wrap_nearest_axis`."""
     if uniform:
         sz = size[0]
         if mode == REPEAT and (sz & (sz - 1)) == 0:
@@ -638,38 +638,31 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
     scratch.
     """
     uniform = _level_rows(blob, n, lvl, taps)
-    if filt == NEAREST:
-        wrap_nearest_axis(ws, s, n, taps[TAP_W], uniform, taps[TAP_X0])
-        if dims >= 2:
-            wrap_nearest_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0])
-        if dims == 3:
-            wrap_nearest_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0])
-        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(0))
-        _gather(blob, fblob, 1, n, taps, vals, border)
-        for c in range(4):
-            for i in range(n):
-                out[c, o + i] = vals[c, 0, i]
-        return
-    wrap_linear_axis(ws, s, n, taps[TAP_W], uniform, taps[TAP_X0], taps[TAP_X1], wgt[0])
-    if dims >= 2:
-        wrap_linear_axis(wt, t, n, taps[TAP_H], uniform, taps[TAP_Y0], taps[TAP_Y1], wgt[1])
-    if dims == 3:
-        wrap_linear_axis(wr, r, n, taps[TAP_D], uniform, taps[TAP_Z0], taps[TAP_Z1], wgt[2])
-    _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(0))
-    _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y0), _i64(TAP_Z0), taps, _i64(1))
-    ntaps = 2
-    if dims >= 2:
-        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y1), _i64(TAP_Z0), taps, _i64(2))
-        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y1), _i64(TAP_Z0), taps, _i64(3))
-        ntaps = 4
-    if dims == 3:
-        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y0), _i64(TAP_Z1), taps, _i64(4))
-        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y0), _i64(TAP_Z1), taps, _i64(5))
-        _tap_rows(dims, n, _i64(TAP_X0), _i64(TAP_Y1), _i64(TAP_Z1), taps, _i64(6))
-        _tap_rows(dims, n, _i64(TAP_X1), _i64(TAP_Y1), _i64(TAP_Z1), taps, _i64(7))
-        ntaps = 8
+    linear = filt != NEAREST
+    # One call site per stage, in loops over the axes and taps: LLVM inlines
+    # each call site, so unrolled calls would multiply the code it optimises.
+    for axis in range(dims):
+        mode = ws if axis == 0 else (wt if axis == 1 else wr)
+        coord = s if axis == 0 else (t if axis == 1 else r)
+        lo = TAP_X0 + 2 * axis
+        if linear:
+            _wrap_linear_axis(mode, coord, n, taps[TAP_W + axis], uniform, taps[lo], taps[lo + 1],
+                             wgt[axis])
+        else:
+            _wrap_nearest_axis(mode, coord, n, taps[TAP_W + axis], uniform, taps[lo])
+    # Tap j takes the upper texel along s, t, r where bit 0, 1, 2 of j is set
+    # (softpipe's order of the 2, 4 or 8 taps).
+    ntaps = (1 << dims) if linear else 1
+    for j in range(ntaps):
+        _tap_rows(dims, n, TAP_X0 + (j & 1), TAP_Y0 + ((j >> 1) & 1), TAP_Z0 + ((j >> 2) & 1),
+                  taps, j)
     _gather(blob, fblob, ntaps, n, taps, vals, border)
-    _filter(dims, n, wgt, vals, out, o)
+    if linear:
+        _filter(dims, n, wgt, vals, out, o)
+        return
+    for c in range(4):
+        for i in range(n):
+            out[c, o + i] = vals[c, 0, i]
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
