@@ -16,7 +16,7 @@ from numba import njit
 from .link import INTERNAL
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _tile_range(box, tile, height, ntx, nty):
     """Tiles [tx0, tx1) x [ty0, ty1) a y-up pixel box touches (tiles count rows from the top)."""
     tx0 = box[0] // tile
@@ -26,7 +26,7 @@ def _tile_range(box, tile, height, ntx, nty):
     return tx0, tx1, ty0, ty1
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _by_cost(cost):
     """Tile numbers, highest ``cost`` first, ties in tile order (a bottom-up merge
     sort: np.argsort would compile Numba's quicksort, seconds on an empty cache)."""
@@ -54,7 +54,7 @@ def _by_cost(cost):
     return order
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def bin_primitives(boxes, n, tile, height, ntx, nty, nlanes):
     """Bins of the first ``n`` primitives and the lanes' tile lists.
 

@@ -40,7 +40,7 @@ from .link import INTERNAL
 # The arrays grow by copying in loops: a slice assignment (``b[:n] = a``)
 # makes Numba compile its shape-mismatch error path, string formatting
 # included, about four seconds of an empty cache's first frame.
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _grow_rows(a, rows):
     b = np.empty((rows, a.shape[1]), a.dtype)
     for i in range(a.shape[0]):
@@ -49,7 +49,7 @@ def _grow_rows(a, rows):
     return b
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _grow(a, size):
     b = np.empty(size, a.dtype)
     for i in range(a.shape[0]):
@@ -57,7 +57,7 @@ def _grow(a, size):
     return b
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _append_rows(a, b, nb):
     """The rows of ``a``, then the first ``nb`` rows of ``b`` (as wide as ``a``)."""
     out = np.empty((a.shape[0] + nb, a.shape[1]), a.dtype)
@@ -70,7 +70,7 @@ def _append_rows(a, b, nb):
     return out
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _side_by_side(a, b):
     """The columns of ``a``, then those of ``b`` (as many rows as ``a``)."""
     out = np.empty((a.shape[0], a.shape[1] + b.shape[1]), a.dtype)
@@ -82,7 +82,7 @@ def _side_by_side(a, b):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clip_triangle_polygons(clip, attrs, dist, tris, cand, masks, planes, edges_in, n_view_planes):
     """Clip the candidate triangles polygon-wise and fan them back into triangles.
 

@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def multiply(a, b):
     """``a @ b`` for 4x4 float64 matrices, each element summed left to right."""
     out = np.empty((4, 4), np.float64)
@@ -28,7 +28,7 @@ def multiply(a, b):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def translate(a, x, y, z):
     """``a @ translation(x, y, z)`` (glTranslate)."""
     t = np.eye(4)
@@ -38,7 +38,7 @@ def translate(a, x, y, z):
     return multiply(a, t)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def scale(a, x, y, z):
     """``a @ diag(x, y, z, 1)`` (glScale)."""
     t = np.eye(4)
@@ -48,7 +48,7 @@ def scale(a, x, y, z):
     return multiply(a, t)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rotation(angle_deg, x, y, z):
     """glRotate's matrix: ``angle_deg`` about (x, y, z), normalised (the identity for a zero axis)."""
     m = np.eye(4)
@@ -74,7 +74,7 @@ def rotation(angle_deg, x, y, z):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def rotate(a, angle_deg, x, y, z):
     """``a @ rotation(angle_deg, x, y, z)`` (glRotate)."""
     return multiply(a, rotation(angle_deg, x, y, z))

@@ -68,7 +68,7 @@ N_VIEW_PLANES = 6
 # Assembly (pipeline/primitive.py)
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def triangle_count(mode, n):
     if mode == P_TRIANGLES:
         return n // 3
@@ -81,7 +81,7 @@ def triangle_count(mode, n):
     return 0
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _triangles_of(mode, n, o, tris, flags, t0, edges):
     """Write the triangles of ``n`` vertices starting at vertex ``o`` from row t0.
 
@@ -148,7 +148,7 @@ def _triangles_of(mode, n, o, tris, flags, t0, edges):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def assemble_triangles(modes, starts, edges):
     """Triangles (last index provokes) and their edge flags (edge e: corner e -> e + 1)
     of consecutive segments: segment i is ``modes[i]`` over vertices starts[i]..starts[i+1].
@@ -164,7 +164,7 @@ def assemble_triangles(modes, starts, edges):
     return tris, flags
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _line_count(mode, n):
     if mode == P_LINES:
         return n // 2
@@ -173,7 +173,7 @@ def _line_count(mode, n):
     return n - 1 + (1 if mode == P_LINE_LOOP else 0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def assemble_lines(modes, starts):
     """Lines of consecutive segments (as assemble_triangles)."""
     total = 0
@@ -206,7 +206,7 @@ def assemble_lines(modes, starts):
 # Flat shading, clipping, viewport
 # --------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def provoke(clip, attrs, prims, ncols):
     """Flat shading (spec 2.14.7): every corner gets its own vertex carrying the
     provoking (last) vertex's colour columns ``ncols`` (so clipping cannot lose them)."""
@@ -229,7 +229,7 @@ def provoke(clip, attrs, prims, ncols):
     return clip2, attrs2, out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def outcodes(clip, planes):
     """Signed distances, outcodes (bit j: outside plane j) and the unusable vertices (clip._prepare)."""
     n = clip.shape[0]
@@ -402,7 +402,7 @@ def clip_lines(clip, attrs, lines, planes):
     return clip2, attrs2, out[:r], src[:r]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def viewport(clip, vp, depth_range):
     """Perspective division and the viewport / depth-range map (spec 2.11.1):
     window vertices (xw, yw, zw, 1/wc), float64."""
@@ -425,7 +425,7 @@ def viewport(clip, vp, depth_range):
 # The stage
 # --------------------------------------------------------------------------
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _runs(r, kind, start, count):
     r[0] = kind
     r[1] = start

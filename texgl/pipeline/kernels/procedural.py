@@ -113,7 +113,7 @@ def procedural_unit(blob, dims, ws, wt, wr, filtered, fbias, border, m, s_in, t_
     pos = stops[:max(nstops, 1)]
     cols = stops[max(nstops, 1):].reshape((max(nstops, 1), 4))
     scale = 2.0 ** np.float64(fbias)
-    col = np.zeros(4)
+    col = np.zeros(4, np.float64)
     for i in range(m):
         iq = np.float32(1.0) / q_in[i]
         x, inx = _wrap(ws, np.float64(s_in[i] * iq))

@@ -161,7 +161,7 @@ _INV255 = np.float32(1.0 / 255.0)
 # Per-lane scratch
 # --------------------------------------------------------------------------
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _scratch(tile):
     """Buffers one lane reuses for every tile and batch."""
     cover = np.empty((3, tile * tile), np.int32)          # a primitive's pixels in a tile
@@ -187,7 +187,7 @@ def _scratch(tile):
 # Clears (spec 4.2.3) and the float colour shadow
 # --------------------------------------------------------------------------
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _load_shadow(color, colorf, x0, y0, x1, y1):
     """ubyte_to_float of a tile's 8-bit colours into the float shadow."""
     for y in range(y0, y1):
@@ -197,7 +197,7 @@ def _load_shadow(color, colorf, x0, y0, x1, y1):
                 colorf[y, x, k] = _unpack(c, k)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, skip_shadow, x0, y0, x1, y1):
     """One clear command over the part of its rectangle inside the tile
     (``skip_shadow``: the colours only, not the float shadow)."""
@@ -256,7 +256,7 @@ def _clear(ci, cf, color, colorf, depth, stencil, has_alpha, skip_shadow, x0, y0
                 stencil[y, x] = (stencil[y, x] & keep8) | sv
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _clear_covers_tile(ci, x0, y0, x1, y1):
     """A colour clear of all four channels over the whole tile sets its shadow outright."""
     return (ci[C_COLOR] == 15 and ci[C_X0] <= x0 and ci[C_Y0] <= y0
@@ -553,7 +553,7 @@ def _corner(planes, o, flat, c, x, y, iw):
     return _ev(planes, o, 2 + c, x, y) * iw
 
 
-@njit(cache=True, **INTERNAL)
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _quad_derivs(planes, o, flat, c0, bx, by, dv, u, i):
     """Derivatives of (s/q, t/q, r/q) for columns c0..c0+3 from the quad whose
     bottom-left pixel centre is (bx, by): d/dx = bottom-right - bottom-left,

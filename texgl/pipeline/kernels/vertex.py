@@ -405,10 +405,10 @@ def texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats,
     where enabled, then the unit's texture matrix; written to ``out[:, V_TEX0 + 4u:]``.
     One loop over the batch: called per vertex it cost eight times as much."""
     need_n, need_r = _needs(modes)
-    nrm = np.zeros(3)
-    refl = np.zeros(3)
-    sph = np.zeros(2)
-    t = np.empty(4)
+    nrm = np.zeros(3, np.float64)
+    refl = np.zeros(3, np.float64)
+    sph = np.zeros(2, np.float64)
+    t = np.empty(4, np.float64)
     for i in range(rec.shape[0]):
         if need_n:
             nrm[0], nrm[1], nrm[2] = texgen_normal(np.float64(rec[i, R_NORMAL]),
@@ -554,10 +554,10 @@ def texgen_stream(tc, pos, eye, normals, modes_u, obj_u, eye_u, nm3, flags, resc
     obj_one = obj_u.reshape(1, 4, 4)
     eye_one = eye_u.reshape(1, 4, 4)
     need_n, need_r = _needs(one)
-    nrm = np.zeros(3)
-    refl = np.zeros(3)
-    sph = np.zeros(2)
-    t = np.empty(4)
+    nrm = np.zeros(3, np.float64)
+    refl = np.zeros(3, np.float64)
+    sph = np.zeros(2, np.float64)
+    t = np.empty(4, np.float64)
     for i in range(n):
         if need_n:
             nrm[0], nrm[1], nrm[2] = texgen_normal(normals[i, 0], normals[i, 1], normals[i, 2],
