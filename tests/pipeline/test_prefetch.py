@@ -90,7 +90,6 @@ def _sharing_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("TEXGL_CACHE_DIR", str(tmp_path))
     from texgl import _cache
     monkeypatch.setitem(_cache._state, "dir", None)
-    monkeypatch.setitem(prefetch._state, "held", None)
     monkeypatch.setattr(prefetch, "_helper_running", lambda lock: True)
     monkeypatch.setattr(prefetch, "_enabled", lambda: True)
     compiled = []
@@ -115,17 +114,41 @@ def test_the_first_flush_compiles_the_units_nobody_has_claimed(tmp_path, monkeyp
     shader_done, shader_lock = prefetch._unit_paths("shader")
     shader_lock.write_text(prefetch._lock_text(os.getpid()))     # the helper is on it
     timer = _finish_later(shader_done, shader_lock)
-    prefetch._share_back_end(prefetch._BACK_UNITS)
+    prefetch._share_back_end(prefetch._BACK_UNITS, lambda: compiled.append("frame's tiles"))
     timer.join()
-    # Taken from the other end of the helper's list; the shader was waited for.
-    assert compiled == ["texture sampling", "texture filtering"]
+    # The largest free unit first, as the helper; the shader was waited for;
+    # "tiles" through the frame's own compile.
+    assert compiled == ["frame's tiles", "texture filtering", "texture sampling"]
     assert shader_done.exists()
-    # "tiles" is compiled by the frame itself: held until it has run.
-    tiles_done, tiles_lock = prefetch._unit_paths("tiles")
-    assert prefetch._state["held"] == (tiles_done, tiles_lock) and tiles_lock.exists()
-    prefetch.frame_done()
-    assert tiles_done.exists() and not tiles_lock.exists()
+    assert all(prefetch._unit_paths(u)[0].exists() for u in prefetch._BACK_UNITS)
     assert not list(tmp_path.rglob(".unit-*.lock"))
+
+
+def test_the_first_frame_compiles_its_tile_kernels_without_running_them(tmp_path):
+    # Scene._compile_tiles gives binning and the tile kernel exactly the types
+    # of the frame's own call: the frame compiles nothing more.
+    code = textwrap.dedent(f"""
+        import sys
+        sys.path.insert(0, {str(ROOT)!r})
+        import texgl
+        from texgl import GL
+        from texgl.pipeline.kernels.binning import bin_primitives
+        from texgl.pipeline.kernels.tile import execute_lane
+        ctx = texgl.Context(16, 16)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glVertex2f(-1, -1); GL.glVertex2f(1, -1); GL.glVertex2f(0, 1)
+        GL.glEnd()
+        ctx.framebuffer.scene._compile_tiles()
+        before = (len(bin_primitives.overloads), len(execute_lane.overloads))
+        GL.glFinish()
+        print("overloads", before, (len(bin_primitives.overloads), len(execute_lane.overloads)))
+    """)
+    e = dict(os.environ, TEXGL_CACHE_DIR=str(tmp_path), TEXGL_PROGRESS="0", TEXGL_PREFETCH="0")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=900, env=e)
+    assert p.returncode == 0, p.stderr
+    assert "overloads (1, 1) (1, 1)" in p.stdout
 
 
 def test_a_front_end_unit_the_helper_compiles_is_waited_for(tmp_path, monkeypatch):
@@ -153,9 +176,8 @@ def test_an_untextured_first_flush_leaves_sampling_to_the_helper(tmp_path, monke
     for name in ("shader",):
         prefetch._unit_paths(name)[0].touch()
     monkeypatch.setitem(prefetch._state, "waited", False)
-    prefetch.wait(texturing=False)
-    assert compiled == []                       # the shader is done; tiles: this frame
-    prefetch.frame_done()
+    prefetch.wait(texturing=False, compile_tiles=lambda: compiled.append("frame's tiles"))
+    assert compiled == ["frame's tiles"]        # the shader is done; no sampling
     assert prefetch._unit_paths("tiles")[0].exists()
     # A later textured frame claims sampling at its first compile (kernels/link.py).
     calls = []

@@ -13,10 +13,10 @@ the shader, the tile kernel, level filtering, sampling), each claimed by a
 lock file and marked done by a marker file next to the compiled kernels.
 The helper takes them in order.  The first draw waits for the helper's
 triangle clipping (kernels/link.py ``COMPILE_GUARD``, :func:`_guard`); the
-first flush (:func:`wait`) compiles, from the other end, the back-end units
-nobody has claimed yet, so both processes work until the back end is built,
-then waits for the units the helper is still compiling and loads them from
-the cache.
+first flush (:func:`wait`) compiles the back-end units nobody has claimed
+yet, the largest first as the helper does, so both processes work until
+the back end is built, then waits for the units the helper is still
+compiling and loads them from the cache.
 
 Only one helper per cache runs: a lock file, created atomically, names the
 host and process id of the helper; other processes (Dask workers, parallel
@@ -47,9 +47,9 @@ _LOCK = ".tile-kernels-compiling"
 
 #: The compile units the helper takes, in order: the front end's clipping
 #: (needed last by the first draw, which waits for it), then the back end,
-#: the largest first (the first flush takes those from the other end).
-#: "tiles" is binning and the tile kernel, which the first flush compiles by
-#: running its frame.
+#: the largest first.  "tiles" is binning and the tile kernel: the helper
+#: compiles it by running a cleared frame, the first flush for its own
+#: frame's argument types (scene.Scene._compile_tiles).
 UNITS = ("triangle clipping", "shader", "tiles", "texture filtering", "texture sampling")
 _BACK_UNITS = UNITS[1:]
 #: The units compiled through kernels/link.py (all but "tiles"), and those
@@ -57,7 +57,7 @@ _BACK_UNITS = UNITS[1:]
 _SHARED = frozenset(UNITS) - {"tiles"}
 _CLAIMED = set()
 
-_state = {"started": False, "proc": None, "waited": False, "held": None}
+_state = {"started": False, "proc": None, "waited": False}
 _WAIT_LOCK = threading.Lock()
 
 
@@ -89,7 +89,10 @@ def start() -> None:
     import texgl
     from .. import _cache
     pkg_root = str(Path(texgl.__file__).resolve().parents[1])
+    # The helper prints nothing: Numba's colouring of the error messages it
+    # builds (and discards) while typing is about 5% of its compile time.
     env = dict(os.environ, TEXGL_PREFETCH="0", TEXGL_PROGRESS="0", TEXGL_COMPILE_NOTICE="0",
+               NUMBA_DISABLE_ERROR_MESSAGE_HIGHLIGHTING="1",
                TEXGL_CACHE_DIR=str(_cache.cache_dir(create=True)),
                PYTHONPATH=os.pathsep.join([pkg_root] + [p for p in os.environ.get(
                    "PYTHONPATH", "").split(os.pathsep) if p]))
@@ -158,12 +161,12 @@ def _stale(lock: Path) -> bool:
     return False
 
 
-def wait(texturing: bool = True) -> None:
+def wait(texturing: bool = True, compile_tiles=None) -> None:
     """Before the first flush: compile the back-end units it needs (sampling and
-    filtering only when it textures) that a helper has not started -- the
-    helper takes the others -- then wait for the ones it is compiling.  The
-    frame's own run compiles "tiles" when nobody has; :func:`frame_done` then
-    marks it done."""
+    filtering only when it textures) that a helper has not started, the
+    largest first, then wait for the ones the helper is compiling.
+    ``compile_tiles()`` compiles the "tiles" unit for this process's frames
+    (without it, the frame's run compiles them, unshared)."""
     if _state["waited"] or not _enabled():
         return
     with _WAIT_LOCK:                            # every thread waits for the same helper
@@ -171,31 +174,21 @@ def wait(texturing: bool = True) -> None:
             return
         try:
             if _sharing():
-                _share_back_end(_BACK_UNITS if texturing else _BACK_UNITS[:2])
+                _share_back_end(_BACK_UNITS if texturing else _BACK_UNITS[:2], compile_tiles)
         finally:
             _state["waited"] = True
 
 
-def frame_done() -> None:
-    """After the first flush: release the "tiles" unit if this process compiled it."""
-    held = _state["held"]
-    if held is not None:
-        _state["held"] = None
-        done, lock = held
-        done.touch()
-        lock.unlink(missing_ok=True)
-
-
-def _share_back_end(units: tuple) -> None:
-    for name in reversed(units):
+def _share_back_end(units: tuple, compile_tiles=None) -> None:
+    # Both processes take the largest unit nobody has claimed (UNITS is in that
+    # order): on two cores that balances the work best.
+    for name in units:
         if name != "tiles":
             _compile_unit_if_free(name)
-    done, lock = _unit_paths("tiles")
-    if not done.exists() and _take(lock):
-        _state["held"] = (done, lock)           # this flush compiles it
+        elif compile_tiles is not None:
+            _compile_unit_if_free(name, compile_tiles)
     for name in units:
-        if name != "tiles" or _state["held"] is None:
-            _wait_for_unit(name)
+        _wait_for_unit(name)
 
 
 def _wait_for_unit(name: str) -> None:

@@ -297,33 +297,50 @@ class Scene:
         if self.n == 0:
             self._count_samples([])
             return
-        prefetch.wait(_texturing(self))   # a helper may be compiling the kernels below
-        try:
-            self._run(flush)
-        finally:
-            prefetch.frame_done()
+        # A helper may be compiling the kernels below (prefetch.py).
+        prefetch.wait(_texturing(self), self._compile_tiles)
+        self._run(flush)
+
+    def _binning_arguments(self) -> tuple:
+        fb = self.fb
+        return (self.box, self.n, fb.tile, fb.height, fb.tiles_x, fb.tiles_y,
+                numba.get_num_threads())
+
+    def _lane_arguments(self, bins: tuple, skip_shadow: bool) -> tuple:
+        """execute_lane's arguments after ``tiles``, but for the entry points."""
+        fb = self.fb
+        scene_t = (*bins, self.kind, self.state, self.geom, self.info,
+                   self.planes, self.frag_xy, self.frag_z, self.frag_rgba,
+                   self.clear_i, self.clear_f)
+        state_t = (self.state_i, self.state_f)
+        config = fb.config.copy()
+        config[CFG_FLAGS] |= L.FB_SKIP_SHADOW if skip_shadow else 0
+        fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, config)
+        return scene_t, state_t, fb_t, self._texture_list()
+
+    def _compile_tiles(self) -> None:
+        """Compile binning and the tile kernel for this frame's argument types without
+        running the tiles, so they compile while a helper still builds the shader
+        (prefetch.py); the shader's entry point is only an ``int64`` to them."""
+        bin_start, bin_items, _, lane_tiles, _ = bin_primitives(*self._binning_arguments())
+        entries = np.zeros(1, np.int64)           # shaders, links, samples: int64 rows
+        args = (lane_tiles, *self._lane_arguments((bin_start, bin_items), False),
+                entries, entries, entries)
+        execute_lane.compile(tuple(numba.typeof(a) for a in args))
 
     def _run(self, flush: bool) -> None:
         """Bin the frame's primitives and run its tiles on lanes of threads."""
-        fb = self.fb
         nthreads = numba.get_num_threads()
         bin_start, bin_items, lane_start, lane_tiles, pixels = bin_primitives(
-            self.box, self.n, fb.tile, fb.height, fb.tiles_x, fb.tiles_y, nthreads)
+            *self._binning_arguments())
         serial = nthreads == 1 or pixels < SERIAL_PIXELS
         if serial and lane_start.shape[0] > 2:
             lane_start = np.array([0, lane_tiles.shape[0]], np.int64)
             lane_tiles = np.sort(lane_tiles)
-        scene_t = (bin_start, bin_items, self.kind, self.state, self.geom, self.info,
-                   self.planes, self.frag_xy, self.frag_z, self.frag_rgba,
-                   self.clear_i, self.clear_f)
-        state_t = (self.state_i, self.state_f)
         skip_shadow = flush and not _reads_shadow(self)
         if skip_shadow:
             self.state_i[:self.n_states, L.S_SKIP_SHADOW] = 1
-        config = fb.config.copy()
-        config[CFG_FLAGS] |= L.FB_SKIP_SHADOW if skip_shadow else 0
-        fb_t = (fb.color32, fb.color_float, fb.depth, fb.stencil, fb.shadow_valid, config)
-        tex = self._texture_list()
+        scene_t, state_t, fb_t, tex = self._lane_arguments((bin_start, bin_items), skip_shadow)
         # A frame of clears only needs no shader (the helper's "tiles" unit, prefetch.py).
         shaders = np.full(self.n_states, SHADE.address(_shade_batch) if self.n_states else 0,
                           np.int64)
