@@ -23,7 +23,7 @@ from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_l
 from .layout import AA_WORDS, SMOOTH_LINES, SMOOTH_POINTS
 from .setup import (PP_SMOOTH, PP_SPRITE, setup_lines, setup_points, setup_smooth_lines,
                     setup_smooth_points, setup_sprites, setup_triangles)
-from .vertex import LIGHT_PASS, light_pass, vertex_stage
+from .vertex import LIGHT_PASS, TEXGEN_PASS, light_pass, texgen_pass, vertex_stage
 
 # The stages are called through their addresses (kernels/link.py), so each
 # compiles once instead of again inside every caller.
@@ -35,7 +35,7 @@ _RUNS = (f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['int64']}, {_C2['int6
 _VERTEX_ARGS = (f"{_C2['float64']}, {_C2['float32']}, {_C2['float64']}, {_C2['float64']}, "
                 f"{_C2['float32']}, float32, {_C2['float64']}, float64, {_C2['float32']}, "
                 f"{_C2['int64']}, {_C2['float32']}, {_C1['float32']}, {_C1['int64']}, "
-                f"{_C1['int64']}, {_C2['int64']}, {_C3}, {_C3}, {_C3}, int64")
+                f"{_C1['int64']}, {_C2['int64']}, {_C3}, {_C3}, {_C3}, int64, int64")
 VERTEX = KernelSignature.parse("vertex stage", (
     f"Tuple(({_C2['float64']}, {_C2['float32']}, {_C2['float32']}))({_VERTEX_ARGS})"))
 TRIANGLES = KernelSignature.parse("triangle stage", (
@@ -81,6 +81,7 @@ LINK_CLIP_LINES = 6
 LINK_LIGHT = 7
 LINK_LINE_SETUP = 8
 LINK_POINT_SETUP = 9
+LINK_TEXGEN = 10
 
 
 @njit(cache=True, error_model="numpy")
@@ -98,7 +99,7 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
     clip, attrs, back = _vertex(links[LINK_VERTEX])(
         pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
         model_ambient, lflags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-        links[LINK_LIGHT])
+        links[LINK_LIGHT], links[LINK_TEXGEN])
     if kind == 0:
         return _points(links[LINK_POINTS])(seg_starts, clip, attrs, planes, vp, depth_range)
     if kind == 1:
@@ -109,18 +110,22 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
                                             edges)
 
 
-N_LINKS = 10
+N_LINKS = 11
 
 
-def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = ()) -> None:
+def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = (),
+         texgen: bool = False) -> None:
     """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
-    (0 points, 1 lines, 2 triangles) calls, with lighting or not, compiling
-    them on first use: a program that draws no lines never compiles the line
-    stage, one that never lights never compiles lighting.  ``runs`` holds 0
-    and/or 1 when a triangle draw also makes points or lines (glPolygonMode)."""
+    (0 points, 1 lines, 2 triangles) calls, with lighting and texgen or not,
+    compiling them on first use: a program that draws no lines never compiles
+    the line stage, one that never lights never compiles lighting.  ``runs``
+    holds 0 and/or 1 when a triangle draw also makes points or lines
+    (glPolygonMode)."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
     if lighting:
         out[LINK_LIGHT] = LIGHT_PASS.address(light_pass)
+    if texgen:
+        out[LINK_TEXGEN] = TEXGEN_PASS.address(texgen_pass)
     out[LINK_RECORD] = RECORD.address(record)
     if kind == 0:
         out[LINK_POINTS] = POINTS.address(point_stage)

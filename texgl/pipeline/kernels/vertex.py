@@ -399,11 +399,12 @@ def texgen_unit(t, modes, obj_planes, eye_planes, u, pos, eye, i, nrm, refl, sph
 
 
 @njit(cache=True, error_model="numpy")
-def texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3,
-              flags, rescale64, out):
+def texgen_pass(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3,
+                flags, rescale64, out):
     """Texture coordinates of every vertex for every used unit (spec 2.11.4): texgen
     where enabled, then the unit's texture matrix; written to ``out[:, V_TEX0 + 4u:]``.
-    One loop over the batch: called per vertex it cost eight times as much."""
+    One loop over the batch: called per vertex it cost eight times as much.
+    Only batches with texgen on call it (through :data:`TEXGEN_PASS`)."""
     need_n, need_r = _needs(modes)
     nrm = np.zeros(3, np.float64)
     refl = np.zeros(3, np.float64)
@@ -429,6 +430,31 @@ def texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats,
                 out[i, base + j] = np.float32(_mv3(tex_mats, u, t[0], t[1], t[2], t[3], j))
 
 
+#: :func:`texgen_pass` is called through its address, so a program that never
+#: generates texture coordinates never compiles texgen (kernels/link.py).
+TEXGEN_PASS = KernelSignature.parse("texgen", (
+    "none(float32[:, ::1], float64[:, ::1], float64[:, ::1], int64[::1], int64[:, ::1], "
+    "float64[:, :, ::1], float64[:, :, ::1], float64[:, :, ::1], float64[:, ::1], int64[::1], "
+    "float64, float32[:, ::1])"))
+_texgen_pass = TEXGEN_PASS.call
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _texture_matrix_pass(rec, unit_cols, tex_mats, out):
+    """Texture coordinates without texgen: each unit's current coordinates through
+    its texture matrix (spec 2.11.4), as :func:`texgen_pass` computes them."""
+    for i in range(rec.shape[0]):
+        for u in range(unit_cols.shape[0]):
+            col = unit_cols[u]
+            t0 = np.float64(rec[i, col])
+            t1 = np.float64(rec[i, col + 1])
+            t2 = np.float64(rec[i, col + 2])
+            t3 = np.float64(rec[i, col + 3])
+            base = V_TEX0 + 4 * u
+            for j in range(4):
+                out[i, base + j] = np.float32(_mv3(tex_mats, u, t0, t1, t2, t3, j))
+
+
 @njit(cache=True, error_model="numpy")
 def light_pass(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags, attrs,
                back):
@@ -450,14 +476,15 @@ _light_pass = LIGHT_PASS.call
 @njit(cache=True, error_model="numpy")
 def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, lights_i, mats,
                  model_ambient, flags, unit_cols, modes, obj_planes, eye_planes, tex_mats,
-                 lighter):
+                 lighter, texgener):
     """Clip coordinates and varyings of every vertex of a batch.
 
     Returns ``(clip, attrs, back)``: clip float64 (n, 4); attrs float32
     (n, 9 + 4 U) in VaryingLayout; back float32 (n, 8) (the back-face
     colours, rows only filled with two-sided lighting).  ``lighter`` is the
     entry point of :func:`light_pass` (:data:`LIGHT_PASS`; only called, and
-    only needed, when lighting is on).
+    only needed, when lighting is on), ``texgener`` that of :func:`texgen_pass`
+    (:data:`TEXGEN_PASS`; when a unit generates coordinates).
     """
     n = pos.shape[0]
     eye = np.empty((n, 4), np.float64)
@@ -494,8 +521,15 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
         else:
             attrs[i, V_FOG] = np.float32(abs(eye[i, 2]))
     if nu:
-        texcoords(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes, tex_mats, nm3, flags,
-                  rescale64, attrs)
+        texgen = False
+        for u in range(nu):
+            for j in range(4):
+                texgen = texgen or modes[u, j] >= 0
+        if texgen:
+            _texgen_pass(texgener)(rec, pos, eye, unit_cols, modes, obj_planes, eye_planes,
+                                   tex_mats, nm3, flags, rescale64, attrs)
+        else:
+            _texture_matrix_pass(rec, unit_cols, tex_mats, attrs)
     return clip, attrs, back
 
 
