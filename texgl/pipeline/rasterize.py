@@ -55,7 +55,7 @@ import numpy as np
 from texgl.pipeline.fragments import Fragments
 from texgl.pipeline.kernels import layout as L
 from texgl.pipeline.kernels import setup as S
-from texgl.pipeline.kernels.tile import stream_fragments
+from texgl.pipeline.kernels.tile import N_LINKS, link_lines, link_points, stream_fragments
 
 
 def _prep(win, attrs, flat_cols, deriv_groups, bounds, fb_height):
@@ -88,8 +88,13 @@ def _run(kernel, count, win, attrs, flat, groups, b, hs, *lead):
     kind = lead[-1]
     n, _ = kernel(*lead[:-1], hs, 1 << 30, kind, 0, 0, 0, kinds, states, geoms, infos, boxes, planes)
     flat_mask = np.int64(sum(1 << c for c in np.flatnonzero(flat)))
+    links = np.zeros(N_LINKS, np.int64)
+    if kind == L.LINE:
+        link_lines(links)
+    elif kind == L.POINT:
+        link_points(links)
     xs, ys, z, out, derivs = stream_fragments(kinds, geoms, infos, n, planes, k, flat_mask,
-                                              groups, b[0], b[1], b[2], b[3], hs)
+                                              groups, b[0], b[1], b[2], b[3], hs, links)
     return Fragments(xs, ys, z, out, derivs)
 
 

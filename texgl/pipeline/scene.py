@@ -40,7 +40,8 @@ from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
 from .kernels.tile import (CFG_FLAGS, N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
-                           link_blending, link_lighting, link_procedural, link_texturing)
+                           link_blending, link_lighting, link_lines, link_points, link_procedural,
+                           link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -415,6 +416,14 @@ def _anisotropy(scene) -> bool:
     return bool((aniso != 0).any())
 
 
+def _lines(scene) -> bool:
+    return bool((scene.kind[:scene.n] == L.LINE).any())
+
+
+def _points(scene) -> bool:
+    return bool((scene.kind[:scene.n] == L.POINT).any())
+
+
 def _procedural(scene) -> bool:
     proc = scene.state_i[:scene.n_states, L.S_UNIT0 + L.U_PROCEDURAL::L.U_STRIDE]
     return bool((proc != 0).any())
@@ -427,7 +436,8 @@ def _fragment_lighting(scene) -> bool:
 #: What the shaders may call, when a frame needs it, and what compiles it.
 _OPTIONAL_LINKS = [(_texturing, link_texturing), (_blending, link_blending),
                    (_anisotropy, link_anisotropy), (_procedural, link_procedural),
-                   (_fragment_lighting, link_lighting)]
+                   (_fragment_lighting, link_lighting), (_lines, link_lines),
+                   (_points, link_points)]
 
 
 def _links(scene) -> np.ndarray:

@@ -96,7 +96,15 @@ LINK_BLEND = 2
 LINK_ANISO = 3
 LINK_PROCEDURAL = 4
 LINK_LIGHTING = 5
-N_LINKS = 6
+LINK_LINE_COVER = 6
+LINK_POINT_COVER = 7
+N_LINKS = 8
+
+#: Line and point coverage, called through their addresses (linked when a
+#: frame has lines or points: a frame of triangles never compiles them).
+COVERAGE = KernelSignature.parse("line and point coverage", (
+    "int64(float64[::1], int64, int64, int64, int64, int64, int32[:, ::1], int64)"))
+_coverage = COVERAGE.call
 
 #: Blending, called through its address (linked when a frame blends).
 BLEND = KernelSignature("blending", types.none(
@@ -124,6 +132,16 @@ def link_procedural(out: np.ndarray) -> None:
 def link_lighting(out: np.ndarray) -> None:
     """Fill ``out[LINK_LIGHTING]``, compiling per-fragment lighting on first use."""
     out[LINK_LIGHTING] = lighting_address()
+
+
+def link_lines(out: np.ndarray) -> None:
+    """Fill ``out[LINK_LINE_COVER]``, compiling line coverage on first use."""
+    out[LINK_LINE_COVER] = COVERAGE.address(line_cover)
+
+
+def link_points(out: np.ndarray) -> None:
+    """Fill ``out[LINK_POINT_COVER]``, compiling point coverage on first use."""
+    out[LINK_POINT_COVER] = COVERAGE.address(point_cover)
 
 
 def link_texturing(out: np.ndarray) -> None:
@@ -1023,13 +1041,14 @@ def _fog(mode, sfl, m, fogc, col):
 # --------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def _cover(kind, g, hs, bx0, by0, bx1, by1, cover):
-    """The primitive's pixels inside the bounds, in ``cover``; returns their count."""
+def _cover(kind, g, hs, bx0, by0, bx1, by1, cover, links):
+    """The primitive's pixels inside the bounds, in ``cover``; returns their count.
+    Lines and points are covered through ``links`` (:func:`link_lines`,
+    :func:`link_points`)."""
     if kind == TRIANGLE:
         return tri_cover(g, hs, bx0, by0, bx1, by1, cover, 0)
-    if kind == LINE:
-        return line_cover(g, hs, bx0, by0, bx1, by1, cover, 0)
-    return point_cover(g, hs, bx0, by0, bx1, by1, cover, 0)
+    return _coverage(links[LINK_LINE_COVER if kind == LINE else LINK_POINT_COVER])(
+        g, hs, bx0, by0, bx1, by1, cover, np.int64(0))
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
@@ -1131,7 +1150,7 @@ def run_tile(t, scene_t, state_t, fb_t, tex, scratch, shaders, links, samples):
                         dbits, inv, src, extra, tc, dv, sf, sv, vals, fxy, alive, arg, words,
                         links, samples)
             continue
-        n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover)
+        n = _cover(kind, prim_geom[p], hs, bx0, by0, bx1, by1, cover, links)
         batch_kind = kind
         batch_state = sidx
         b0 = 0
@@ -1179,17 +1198,19 @@ def execute_lane(tiles, scene_t, state_t, fb_t, tex, shaders, links, samples):
 
 @njit(cache=True, error_model="numpy")
 def stream_fragments(kinds, geoms, infos, n, planes, k, flat_mask, groups, bx0, by0, bx1, by1,
-                     hs):
+                     hs, links):
     """Every fragment of primitives 0..n-1 inside the bounds, in primitive order.
 
     Returns x, y (int32), z (float64), varyings (float32 (m, k)) and the
     derivatives of the texture-coordinate groups starting at ``groups``
     (float32 (m, g, 6)), computed exactly as the tile kernel computes them.
+    ``links`` holds the coverage entry points the primitives need
+    (:func:`link_lines`, :func:`link_points`).
     """
     cover = np.empty((3, max((bx1 - bx0) * (by1 - by0), 1)), np.int32)
     total = 0
     for p in range(n):
-        total += _cover(kinds[p], geoms[p], hs, bx0, by0, bx1, by1, cover)
+        total += _cover(kinds[p], geoms[p], hs, bx0, by0, bx1, by1, cover, links)
     g = groups.shape[0]
     xs = np.empty(total, np.int32)
     ys = np.empty(total, np.int32)
@@ -1199,7 +1220,7 @@ def stream_fragments(kinds, geoms, infos, n, planes, k, flat_mask, groups, bx0, 
     dv = np.zeros((max(g, 1), 6, 1), np.float32)
     f = 0
     for p in range(n):
-        c = _cover(kinds[p], geoms[p], hs, bx0, by0, bx1, by1, cover)
+        c = _cover(kinds[p], geoms[p], hs, bx0, by0, bx1, by1, cover, links)
         o = infos[p, I_PLANES]
         flat = np.int64(0) if kinds[p] == POINT else flat_mask
         for j in range(c):
