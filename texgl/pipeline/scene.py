@@ -39,6 +39,7 @@ from numba import typed, types
 from . import prefetch
 from .kernels import layout as L
 from .kernels.binning import bin_primitives
+from .kernels.link import collector_paused
 from .kernels.tile import (CFG_FLAGS, N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
                            link_blending, link_lighting, link_lines, link_points, link_procedural,
                            link_texturing)
@@ -323,11 +324,12 @@ class Scene:
         """Compile binning and the tile kernel for this frame's argument types without
         running the tiles, so they compile while a helper still builds the shader
         (prefetch.py); the shader's entry point is only an ``int64`` to them."""
-        bin_start, bin_items, _, lane_tiles, _ = bin_primitives(*self._binning_arguments())
-        entries = np.zeros(1, np.int64)           # shaders, links, samples: int64 rows
-        args = (lane_tiles, *self._lane_arguments((bin_start, bin_items), False),
-                entries, entries, entries)
-        execute_lane.compile(tuple(numba.typeof(a) for a in args))
+        with collector_paused():
+            bin_start, bin_items, _, lane_tiles, _ = bin_primitives(*self._binning_arguments())
+            entries = np.zeros(1, np.int64)       # shaders, links, samples: int64 rows
+            args = (lane_tiles, *self._lane_arguments((bin_start, bin_items), False),
+                    entries, entries, entries)
+            execute_lane.compile(tuple(numba.typeof(a) for a in args))
 
     def _run(self, flush: bool) -> None:
         """Bin the frame's primitives and run its tiles on lanes of threads."""

@@ -19,6 +19,8 @@ arguments.
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import warnings
 
 from llvmlite import ir
@@ -78,15 +80,35 @@ class KernelSignature:
             if not hasattr(dispatcher, "compile"):
                 raise RuntimeError(f"texgl: the {self.name} kernel is not compiled: texgl needs "
                                    "Numba's JIT (is NUMBA_DISABLE_JIT set?)")
+            def compile():
+                with collector_paused():
+                    dispatcher.compile(self.signature.args)
             if COMPILE_GUARD is None:
-                dispatcher.compile(self.signature.args)
+                compile()
             else:
-                COMPILE_GUARD(self.name, lambda: dispatcher.compile(self.signature.args))
+                COMPILE_GUARD(self.name, compile)
             addr = _get_jit_address(dispatcher, self.signature)
             if addr <= 0:
                 raise RuntimeError(f"texgl: no entry point for the {self.name} kernel")
             self._addresses[dispatcher] = addr
         return addr
+
+
+@contextlib.contextmanager
+def collector_paused():
+    """Python's cyclic garbage collector off for a compile (and on again after).
+
+    Numba's compiler makes millions of short-lived objects; the collector's
+    passes over them are about 4% of a cold compile.  What they would free
+    is freed at the next collection after the compile.
+    """
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_on:
+            gc.enable()
 
 
 def _address_cast(fty):
