@@ -457,11 +457,15 @@ def _texture_matrix_pass(rec, unit_cols, tex_mats, out):
 
 @njit(cache=True, error_model="numpy")
 def light_pass(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags, attrs,
-               back):
-    """Light every vertex (spec 2.14): colours into ``attrs`` (and ``back``, two-sided)."""
+               back, c0):
+    """Light every vertex (spec 2.14): colours into ``attrs`` (and ``back``, two-sided);
+    with per-fragment lighting, also its varyings from column ``c0``
+    (:func:`lighting_varyings`)."""
     for i in range(rec.shape[0]):
         light_vertex(rec, i, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, flags,
                      attrs, back)
+    if flags[LG_PER_FRAGMENT] != 0:
+        lighting_varyings(rec, eye, nm, rescale, flags, c0, attrs, back)
 
 
 #: :func:`light_pass` is called through its address, so a program that never
@@ -469,7 +473,7 @@ def light_pass(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient, f
 LIGHT_PASS = KernelSignature.parse("lighting", (
     "none(float32[:, ::1], float64[:, ::1], float32[:, ::1], float32, float32[:, ::1], "
     "int64[:, ::1], float32[:, ::1], float32[::1], int64[::1], float32[:, ::1], "
-    "float32[:, ::1])"))
+    "float32[:, ::1], int64)"))
 _light_pass = LIGHT_PASS.call
 
 
@@ -506,9 +510,7 @@ def vertex_stage(pos, rec, mv, proj, nm, rescale, nm3, rescale64, lights_f, ligh
         # Lit per vertex even when lit per fragment too: points' raster colours
         # and pixel rectangles take the vertex colour (spec 2.13).
         _light_pass(lighter)(rec, eye, nm, rescale, lights_f, lights_i, mats, model_ambient,
-                             flags, attrs, back)
-        if per_fragment:
-            lighting_varyings(rec, eye, nm, rescale, flags, V_TEX0 + 4 * nu, attrs, back)
+                             flags, attrs, back, np.int64(V_TEX0 + 4 * nu))
     for i in range(n):
         if not flags[LG_ON]:
             # Lighting off: the current colours, clamped (spec 2.14.6).
