@@ -610,7 +610,8 @@ def _links(kind: int, params: DrawParams) -> np.ndarray:
         runs = tuple(sorted({0 if m == PolygonMode.POINT else 1
                              for m in params.polygon_mode if m != PolygonMode.FILL}))
     key = (kind, params.lighting is not None, runs,
-           any(u.texgen is not None for u in params.units))
+           any(u.texgen is not None for u in params.units),
+           params.shade_model == ShadeModel.FLAT)
     if key not in _LINKED_KINDS:
         FE.link(_LINKS, *key)
         _LINKED_KINDS.add(key)

@@ -18,8 +18,8 @@ import numpy as np
 from numba import njit
 
 from .link import INTERNAL, KernelSignature
-from .primitives import (CLIP_LINES, CLIP_TRIANGLES, RUN_FILL, RUN_LINES, clip_lines,
-                         clip_triangles, line_stage, point_stage, triangle_stage)
+from .primitives import (CLIP_LINES, CLIP_TRIANGLES, PROVOKE, RUN_FILL, RUN_LINES, clip_lines,
+                         clip_triangles, line_stage, point_stage, provoke, triangle_stage)
 from .layout import AA_WORDS, SMOOTH_LINES, SMOOTH_POINTS
 from .setup import (PP_SMOOTH, PP_SPRITE, setup_lines, setup_points, setup_smooth_lines,
                     setup_smooth_points, setup_sprites, setup_triangles)
@@ -41,10 +41,10 @@ VERTEX = KernelSignature.parse("vertex stage", (
 TRIANGLES = KernelSignature.parse("triangle stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C2['float32']}, {_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, "
-    f"int64, {_C1['boolean']})"))
+    f"int64, {_C1['boolean']}, int64)"))
 LINES = KernelSignature.parse("line stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
-    f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64)"))
+    f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64, int64)"))
 POINTS = KernelSignature.parse("point stage", (
     f"{_RUNS}({_C1['int64']}, {_C2['float64']}, {_C2['float32']}, {_C2['float64']}, "
     f"{_C1['float64']}, {_C1['float64']})"))
@@ -82,6 +82,7 @@ LINK_LIGHT = 7
 LINK_LINE_SETUP = 8
 LINK_POINT_SETUP = 9
 LINK_TEXGEN = 10
+LINK_PROVOKE = 11
 
 
 @njit(cache=True, error_model="numpy")
@@ -104,28 +105,30 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
         return _points(links[LINK_POINTS])(seg_starts, clip, attrs, planes, vp, depth_range)
     if kind == 1:
         return _lines(links[LINK_LINES])(seg_modes, seg_starts, clip, attrs, rflags, planes, vp,
-                                        depth_range, links[LINK_CLIP_LINES])
+                                        depth_range, links[LINK_CLIP_LINES], links[LINK_PROVOKE])
     return _triangles(links[LINK_TRIANGLES])(seg_modes, seg_starts, clip, attrs, back, rflags,
                                             planes, vp, depth_range, links[LINK_CLIP_TRIANGLES],
-                                            edges)
+                                            edges, links[LINK_PROVOKE])
 
 
-N_LINKS = 11
+N_LINKS = 12
 
 
 def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = (),
-         texgen: bool = False) -> None:
+         texgen: bool = False, flat: bool = False) -> None:
     """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
-    (0 points, 1 lines, 2 triangles) calls, with lighting and texgen or not,
-    compiling them on first use: a program that draws no lines never compiles
-    the line stage, one that never lights never compiles lighting.  ``runs``
-    holds 0 and/or 1 when a triangle draw also makes points or lines
-    (glPolygonMode)."""
+    (0 points, 1 lines, 2 triangles) calls, with lighting, texgen and flat
+    shading or not, compiling them on first use: a program that draws no
+    lines never compiles the line stage, one that never lights never compiles
+    lighting.  ``runs`` holds 0 and/or 1 when a triangle draw also makes
+    points or lines (glPolygonMode)."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
     if lighting:
         out[LINK_LIGHT] = LIGHT_PASS.address(light_pass)
     if texgen:
         out[LINK_TEXGEN] = TEXGEN_PASS.address(texgen_pass)
+    if flat and kind != 0:
+        out[LINK_PROVOKE] = PROVOKE.address(provoke)
     out[LINK_RECORD] = RECORD.address(record)
     if kind == 0:
         out[LINK_POINTS] = POINTS.address(point_stage)

@@ -442,6 +442,12 @@ CLIP_LINES = KernelSignature.parse("line clipping", (
     "(float64[:, ::1], float32[:, ::1], int64[:, ::1], float64[:, ::1])"))
 _clip_triangles = CLIP_TRIANGLES.call
 _clip_lines = CLIP_LINES.call
+#: Flat shading's per-corner vertices (:func:`provoke`), linked when a draw
+#: shades flat: a smooth-shaded program never compiles it.
+PROVOKE = KernelSignature.parse("flat shading", (
+    "Tuple((float64[:, ::1], float32[:, ::1], int64[:, ::1]))"
+    "(float64[:, ::1], float32[:, ::1], int64[:, ::1], int64[::1])"))
+_provoke = PROVOKE.call
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
@@ -474,7 +480,7 @@ def _offset_depth(win, r, factor, units):
 
 @njit(cache=True, error_model="numpy")
 def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
-                   clipper, edges):
+                   clipper, edges, provoker):
     """Triangles of a batch to window-space runs (see the module docstring).
 
     Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
@@ -482,7 +488,8 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
     polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
     the front faces' polygon mode first, then the back faces', when they differ.
     ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`);
-    ``edges`` the vertices' edge flags (empty: all boundary).
+    ``edges`` the vertices' edge flags (empty: all boundary); ``provoker`` that
+    of :func:`provoke` (:data:`PROVOKE`; only called, and linked, when flat).
     """
     n = clip.shape[0]
     base = attrs.shape[1]
@@ -499,7 +506,7 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
             cols[q] = q
             if two:
                 cols[8 + q] = base + q
-        clip, full, tris = provoke(clip, full, tris, cols)
+        clip, full, tris = _provoke(provoker)(clip, full, tris, cols)
     clip2, attrs2, tris2, flags2, _ = _clip_triangles(clipper)(clip, full, tris, flags, planes)
     win = viewport(clip2, vp, depth_range)
     m = tris2.shape[0]
@@ -727,12 +734,13 @@ def stipple_lines(win, attrs, lines, src, reset, pattern, factor, smooth=False):
 
 
 @njit(cache=True, error_model="numpy")
-def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper):
-    """Lines of a batch to a window-space run (as triangle_stage; ``clipper``: :func:`clip_lines`)."""
+def line_stage(modes, starts, clip, attrs, rflags, planes, vp, depth_range, clipper, provoker):
+    """Lines of a batch to a window-space run (as triangle_stage; ``clipper``:
+    :func:`clip_lines`, ``provoker``: :func:`provoke`)."""
     lines = assemble_lines(modes, starts)
     if rflags[RF_FLAT]:
         cols = np.arange(8)
-        clip, attrs, lines = provoke(clip, attrs, lines, cols)
+        clip, attrs, lines = _provoke(provoker)(clip, attrs, lines, cols)
     clip2, attrs2, lines2, src = _clip_lines(clipper)(clip, attrs, lines, planes)
     win = viewport(clip2, vp, depth_range)
     if rflags[RF_STIPPLE_FACTOR] > 0:
