@@ -601,6 +601,14 @@ _LINKED_KINDS = set()
 _FILLED = (PolygonMode.FILL, PolygonMode.FILL)
 
 
+def _per_face(params: DrawParams) -> bool:
+    """Whether triangles need their corners per face: two-sided lighting, or a
+    polygon offset for some polygon mode (kernels/primitives.by_face)."""
+    lit = params.lighting
+    offset = params.polygon_offset
+    return (lit is not None and lit.two_side) or (offset is not None and bool(offset[2]))
+
+
 def _links(kind: int, params: DrawParams) -> np.ndarray:
     """The front end's entry points for draws of ``kind`` under ``params``
     (kernels/frontend.link: compiled the first time they are needed)."""
@@ -611,7 +619,7 @@ def _links(kind: int, params: DrawParams) -> np.ndarray:
                              for m in params.polygon_mode if m != PolygonMode.FILL}))
     key = (kind, params.lighting is not None, runs,
            any(u.texgen is not None for u in params.units),
-           params.shade_model == ShadeModel.FLAT)
+           params.shade_model == ShadeModel.FLAT, _per_face(params))
     if key not in _LINKED_KINDS:
         FE.link(_LINKS, *key)
         _LINKED_KINDS.add(key)

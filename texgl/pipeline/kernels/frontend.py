@@ -18,8 +18,9 @@ import numpy as np
 from numba import njit
 
 from .link import INTERNAL, KernelSignature
-from .primitives import (CLIP_LINES, CLIP_TRIANGLES, PROVOKE, RUN_FILL, RUN_LINES, clip_lines,
-                         clip_triangles, line_stage, point_stage, provoke, triangle_stage)
+from .primitives import (BY_FACE, CLIP_LINES, CLIP_TRIANGLES, POLYGON_MODES, PROVOKE, RUN_FILL,
+                         RUN_LINES, by_face, clip_lines, clip_triangles, line_stage, point_stage,
+                         polygon_modes, provoke, triangle_stage)
 from .layout import AA_WORDS, SMOOTH_LINES, SMOOTH_POINTS
 from .setup import (PP_SMOOTH, PP_SPRITE, setup_lines, setup_points, setup_smooth_lines,
                     setup_smooth_points, setup_sprites, setup_triangles)
@@ -41,7 +42,7 @@ VERTEX = KernelSignature.parse("vertex stage", (
 TRIANGLES = KernelSignature.parse("triangle stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C2['float32']}, {_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, "
-    f"int64, {_C1['boolean']}, int64)"))
+    f"int64, {_C1['boolean']}, int64, int64, int64)"))
 LINES = KernelSignature.parse("line stage", (
     f"{_RUNS}({_C1['int64']}, {_C1['int64']}, {_C2['float64']}, {_C2['float32']}, "
     f"{_C1['int64']}, {_C2['float64']}, {_C1['float64']}, {_C1['float64']}, int64, int64)"))
@@ -83,6 +84,8 @@ LINK_LINE_SETUP = 8
 LINK_POINT_SETUP = 9
 LINK_TEXGEN = 10
 LINK_PROVOKE = 11
+LINK_BY_FACE = 12
+LINK_POLYGON_MODES = 13
 
 
 @njit(cache=True, error_model="numpy")
@@ -108,20 +111,22 @@ def process(kind, seg_modes, seg_starts, pos, rec, mv, proj, nm, rescale, nm3, r
                                         depth_range, links[LINK_CLIP_LINES], links[LINK_PROVOKE])
     return _triangles(links[LINK_TRIANGLES])(seg_modes, seg_starts, clip, attrs, back, rflags,
                                             planes, vp, depth_range, links[LINK_CLIP_TRIANGLES],
-                                            edges, links[LINK_PROVOKE])
+                                            edges, links[LINK_PROVOKE], links[LINK_BY_FACE],
+                                            links[LINK_POLYGON_MODES])
 
 
-N_LINKS = 12
+N_LINKS = 14
 
 
 def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = (),
-         texgen: bool = False, flat: bool = False) -> None:
+         texgen: bool = False, flat: bool = False, per_face: bool = False) -> None:
     """Fill ``out`` (int64 (N_LINKS,)) with the entry points a draw of ``kind``
-    (0 points, 1 lines, 2 triangles) calls, with lighting, texgen and flat
-    shading or not, compiling them on first use: a program that draws no
-    lines never compiles the line stage, one that never lights never compiles
-    lighting.  ``runs`` holds 0 and/or 1 when a triangle draw also makes
-    points or lines (glPolygonMode)."""
+    (0 points, 1 lines, 2 triangles) calls, with lighting, texgen, flat
+    shading and a per-face step (two-sided lighting, polygon offset) or not,
+    compiling them on first use: a program that draws no lines never compiles
+    the line stage, one that never lights never compiles lighting.  ``runs``
+    holds 0 and/or 1 when a triangle draw also makes points or lines
+    (glPolygonMode)."""
     out[LINK_VERTEX] = VERTEX.address(vertex_stage)
     if lighting:
         out[LINK_LIGHT] = LIGHT_PASS.address(light_pass)
@@ -129,6 +134,10 @@ def link(out: np.ndarray, kind: int, lighting: bool, runs: tuple = (),
         out[LINK_TEXGEN] = TEXGEN_PASS.address(texgen_pass)
     if flat and kind != 0:
         out[LINK_PROVOKE] = PROVOKE.address(provoke)
+    if per_face and kind == 2:
+        out[LINK_BY_FACE] = BY_FACE.address(by_face)
+    if runs:
+        out[LINK_POLYGON_MODES] = POLYGON_MODES.address(polygon_modes)
     out[LINK_RECORD] = RECORD.address(record)
     if kind == 0:
         out[LINK_POINTS] = POINTS.address(point_stage)

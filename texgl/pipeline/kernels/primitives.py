@@ -479,85 +479,40 @@ def _offset_depth(win, r, factor, units):
 
 
 @njit(cache=True, error_model="numpy")
-def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
-                   clipper, edges, provoker):
-    """Triangles of a batch to window-space runs (see the module docstring).
-
-    Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
-    filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
-    polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
-    the front faces' polygon mode first, then the back faces', when they differ.
-    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`);
-    ``edges`` the vertices' edge flags (empty: all boundary); ``provoker`` that
-    of :func:`provoke` (:data:`PROVOKE`; only called, and linked, when flat).
-    """
-    n = clip.shape[0]
-    base = attrs.shape[1]
-    tris, flags = assemble_triangles(modes, starts, edges)
-    two = back.shape[0] == n and n > 0
-    if two:
-        # Two-sided lighting: the back colours ride along through clipping.
-        full = _side_by_side(attrs, back)
-    else:
-        full = attrs
-    if rflags[RF_FLAT]:
-        cols = np.empty(16 if two else 8, np.int64)
-        for q in range(8):
-            cols[q] = q
-            if two:
-                cols[8 + q] = base + q
-        clip, full, tris = _provoke(provoker)(clip, full, tris, cols)
-    clip2, attrs2, tris2, flags2, _ = _clip_triangles(clipper)(clip, full, tris, flags, planes)
-    win = viewport(clip2, vp, depth_range)
-    m = tris2.shape[0]
-    front = np.empty(m, np.bool_)
-    keep = np.empty(m, np.bool_)
-    cull = rflags[RF_CULL]
+def by_face(win, attrs, tris, front, two, offset_bits, mf, mb, base, factor, units):
+    """Each triangle's own corners, for what depends on its facing: two-sided
+    lighting (spec 2.14.1: front or back colours) and polygon offset (spec
+    3.5.5: each triangle's depth moved separately, when ``offset_bits`` has the
+    bit of its face's polygon mode).  Corners are de-indexed first, then the
+    back colour columns (from ``base``) are dropped.  Returns (win, attrs, tris)."""
+    m = tris.shape[0]
+    win2 = np.empty((3 * m, 4), np.float64)
+    out_attrs = np.empty((3 * m, base), np.float32)
+    idx = np.empty((m, 3), np.int64)
     for t in range(m):
-        a, b, c = tris2[t, 0], tris2[t, 1], tris2[t, 2]
-        # Facing from the window-space signed area (spec 2.14.1, eq. 2.6).
-        area = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
-                - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
-        ccw = area > 0
-        front[t] = (not ccw) if rflags[RF_CW] else ccw
-        k = area != 0
-        if cull == 1:
-            k = k and not front[t]
-        elif cull == 2:
-            k = k and front[t]
-        elif cull == 3:
-            k = False
-        keep[t] = k
-    mf = rflags[RF_MODE_FRONT]
-    mb = rflags[RF_MODE_BACK]
-    offset = rflags[RF_OFFSET] != 0
-    if two or offset:
-        # Two-sided lighting (spec 2.14.1): each triangle takes the front or back
-        # colours by its facing; polygon offset moves each triangle's depth
-        # separately.  Corners are de-indexed first, then the back columns are
-        # dropped.
-        win2 = np.empty((3 * m, 4), np.float64)
-        out_attrs = np.empty((3 * m, base), np.float32)
-        idx = np.empty((m, 3), np.int64)
-        for t in range(m):
-            for j in range(3):
-                v = tris2[t, j]
-                r = 3 * t + j
-                for q in range(4):
-                    win2[r, q] = win[v, q]
-                for q in range(base):
-                    out_attrs[r, q] = attrs2[v, q]
-                if two and not front[t]:
-                    for q in range(8):
-                        out_attrs[r, q] = attrs2[v, base + q]
-                idx[t, j] = r
-            if offset and (rflags[RF_OFFSET] >> (mf if front[t] else mb)) & 1:
-                _offset_depth(win2, 3 * t, depth_range[DR_OFFSET_FACTOR],
-                              depth_range[DR_OFFSET_UNITS])
-        win = win2
-        tris2 = idx
-    else:
-        out_attrs = attrs2
+        for j in range(3):
+            v = tris[t, j]
+            r = 3 * t + j
+            for q in range(4):
+                win2[r, q] = win[v, q]
+            for q in range(base):
+                out_attrs[r, q] = attrs[v, q]
+            if two and not front[t]:
+                for q in range(8):
+                    out_attrs[r, q] = attrs[v, base + q]
+            idx[t, j] = r
+        if offset_bits != 0 and (offset_bits >> (mf if front[t] else mb)) & 1:
+            _offset_depth(win2, 3 * t, factor, units)
+    return win2, out_attrs, idx
+
+
+@njit(cache=True, error_model="numpy")
+def polygon_modes(tris2, flags2, keep, front, mf, mb):
+    """The kept triangles as glPolygonMode draws them (spec 3.5.4): filled, their
+    boundary edges as lines, or their boundary vertices as points, the front
+    faces' mode first, then the back faces', when the modes differ.  Returns
+    (tris, lines, points, runs)."""
+    m = tris2.shape[0]
     ngroups = 1 if mf == mb else 2
     # Count per group, then fill.
     nfill = 0
@@ -623,7 +578,101 @@ def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_r
             _runs(runs[g], np.int64(RUN_LINES), start, ln - start)
         else:
             _runs(runs[g], np.int64(RUN_POINTS), start, p - start)
-    return win, out_attrs, out_tris, out_lines, out_pts, runs
+    return out_tris, out_lines, out_pts, runs
+
+
+#: Corners per triangle for two-sided lighting and polygon offset
+#: (:func:`by_face`), and the polygon modes other than FILL
+#: (:func:`polygon_modes`): linked when a draw needs them.
+BY_FACE = KernelSignature.parse("two-sided lighting and polygon offset", (
+    "Tuple((float64[:, ::1], float32[:, ::1], int64[:, ::1]))(float64[:, ::1], float32[:, ::1], "
+    "int64[:, ::1], boolean[::1], boolean, int64, int64, int64, int64, float64, float64)"))
+_by_face = BY_FACE.call
+POLYGON_MODES = KernelSignature.parse("polygon modes", (
+    "Tuple((int64[:, ::1], int64[:, ::1], int64[::1], int64[:, ::1]))(int64[:, ::1], "
+    "boolean[:, ::1], boolean[::1], boolean[::1], int64, int64)"))
+_polygon_modes = POLYGON_MODES.call
+
+
+@njit(cache=True, error_model="numpy")
+def triangle_stage(modes, starts, clip, attrs, back, rflags, planes, vp, depth_range,
+                   clipper, edges, provoker, by_facer, moder):
+    """Triangles of a batch to window-space runs (see the module docstring).
+
+    Returns ``(win, attrs, tris, lines, points, runs)``: the vertex pool, the
+    filled triangles (m, 3), the lines (l, 2) and the points (p,) of unfilled
+    polygons, and ``runs`` (r, 3) of (RUN_*, start, count) in drawing order --
+    the front faces' polygon mode first, then the back faces', when they differ.
+    ``clipper`` is the entry point of :func:`clip_triangles` (:data:`CLIP_TRIANGLES`);
+    ``edges`` the vertices' edge flags (empty: all boundary); ``provoker`` that
+    of :func:`provoke` (:data:`PROVOKE`; only called, and linked, when flat),
+    ``by_facer`` of :func:`by_face`, ``moder`` of :func:`polygon_modes` (each
+    linked when a draw needs it).
+    """
+    n = clip.shape[0]
+    base = attrs.shape[1]
+    tris, flags = assemble_triangles(modes, starts, edges)
+    two = back.shape[0] == n and n > 0
+    if two:
+        # Two-sided lighting: the back colours ride along through clipping.
+        full = _side_by_side(attrs, back)
+    else:
+        full = attrs
+    if rflags[RF_FLAT]:
+        cols = np.empty(16 if two else 8, np.int64)
+        for q in range(8):
+            cols[q] = q
+            if two:
+                cols[8 + q] = base + q
+        clip, full, tris = _provoke(provoker)(clip, full, tris, cols)
+    clip2, attrs2, tris2, flags2, _ = _clip_triangles(clipper)(clip, full, tris, flags, planes)
+    win = viewport(clip2, vp, depth_range)
+    m = tris2.shape[0]
+    front = np.empty(m, np.bool_)
+    keep = np.empty(m, np.bool_)
+    cull = rflags[RF_CULL]
+    for t in range(m):
+        a, b, c = tris2[t, 0], tris2[t, 1], tris2[t, 2]
+        # Facing from the window-space signed area (spec 2.14.1, eq. 2.6).
+        area = ((win[b, 0] - win[a, 0]) * (win[c, 1] - win[a, 1])
+                - (win[c, 0] - win[a, 0]) * (win[b, 1] - win[a, 1]))
+        ccw = area > 0
+        front[t] = (not ccw) if rflags[RF_CW] else ccw
+        k = area != 0
+        if cull == 1:
+            k = k and not front[t]
+        elif cull == 2:
+            k = k and front[t]
+        elif cull == 3:
+            k = False
+        keep[t] = k
+    mf = rflags[RF_MODE_FRONT]
+    mb = rflags[RF_MODE_BACK]
+    offset = rflags[RF_OFFSET] != 0
+    if two or offset:
+        win, out_attrs, tris2 = _by_face(by_facer)(
+            win, attrs2, tris2, front, two, rflags[RF_OFFSET], mf, mb, base,
+            depth_range[DR_OFFSET_FACTOR], depth_range[DR_OFFSET_UNITS])
+    else:
+        out_attrs = attrs2
+    if mf != _MODE_FILL or mb != _MODE_FILL:
+        out_tris, out_lines, out_pts, runs = _polygon_modes(moder)(tris2, flags2, keep, front,
+                                                                   mf, mb)
+        return win, out_attrs, out_tris, out_lines, out_pts, runs
+    # Both faces filled: the kept triangles, in order, as one run.
+    nfill = 0
+    for t in range(m):
+        nfill += keep[t]
+    out_tris = np.empty((nfill, 3), np.int64)
+    f = 0
+    for t in range(m):
+        if keep[t]:
+            for j in range(3):
+                out_tris[f, j] = tris2[t, j]
+            f += 1
+    runs = np.zeros((1, 3), np.int64)
+    _runs(runs[0], np.int64(RUN_FILL), np.int64(0), f)
+    return (win, out_attrs, out_tris, np.empty((0, 2), np.int64), np.empty(0, np.int64), runs)
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
