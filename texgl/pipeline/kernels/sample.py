@@ -827,13 +827,15 @@ _aniso = ANISO_PASS.call
 
 
 @njit(cache=True, error_model="numpy", **INTERNAL)
-def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
-                 cls, s, t, r, out, sf, si, vals, levels):
-    """Sample the fragments whose class ``cls[i] == want`` at level ``sel_lvl[i]``,
-    writing their colours into ``out[:, i]`` (compacted, sampled, scattered back)."""
+def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, cls, want, second,
+                 s, t, r, out, sf, si, vals, levels):
+    """Sample the fragments i with ``cls[i] == want`` at level ``sel_lvl[i]``
+    (compacted, sampled, scattered back) into ``out[:, i]``.  ``second``: the
+    second level of *_MIPMAP_LINEAR instead, for the fragments with
+    ``cls[i] != want``, lerped into ``out`` by frac(lod) (``sf[SF_BLEND]``)."""
     k = 0
     for i in range(m):
-        if cls[i] == want:
+        if (cls[i] == want) != second:
             si[SI_SUB, k] = i
             sf[SF_S2, k] = s[i]
             sf[SF_T2, k] = t[i]
@@ -846,10 +848,16 @@ def _subset_pass(blob, fblob, dims, filt, ws, wt, wr, border, m, sel_lvl, want,
     _levels(levels)(blob, fblob, dims, filt, ws, wt, wr, border, k,
                   sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
                   sf[SF_WGT:SF_WGT + 3], vals, p, 0)
+    blend = sf[SF_BLEND]
     for j in range(k):
         i = si[SI_SUB, j]
-        for c in range(4):
-            out[c, i] = p[c, j]
+        if second:
+            b = blend[i]
+            for c in range(4):
+                out[c, i] = _lerp(b, out[c, i], p[c, j])
+        else:
+            for c in range(4):
+                out[c, i] = p[c, j]
 
 
 @njit(cache=True, error_model="numpy")
@@ -893,26 +901,55 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
     else:
         for i in range(m):
             lvl0[i] = 0
-    if single:
-        _levels(levels)(blob, fblob, dims, magf, ws, wt, wr, border, m, s, t, r,
-                      lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
-        return
-    if aniso and target == TEX_2D:
+    if aniso and target == TEX_2D and not single:
         _aniso(anisotropic)(blob, nlevels, ws, wt, border, fmin_lod, fmax_lod, fbias,
                             fmax_aniso, m, s, t, dv, out)
         return
-    # Level of detail per fragment; equal derivatives (a 2x2 quad) reuse lambda.
-    _, w0, h0, d0 = level_info(blob, 0)
     lvl1 = si[SI_LVL1]
     filt = si[SI_FILT]
-    blend = sf[SF_BLEND]
-    last = nlevels - 1
     imgf = NEAREST
     if minf == LINEAR or minf == LINEAR_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_LINEAR:
         imgf = LINEAR
+    n_nearest = 0
+    n_two = 0
+    if single:
+        n_nearest = m if magf == NEAREST else 0
+    else:
+        n_nearest, n_two = _select_levels(blob, target, minf, magf, imgf, nlevels, fmin_lod,
+                                          fmax_lod, fbias, fswitch, m, dv, lvl0, lvl1, filt,
+                                          sf[SF_BLEND])
+    # Filter each level: all fragments at once when they share the image filter,
+    # else per filter; then the second level of *_MIPMAP_LINEAR, lerped in by
+    # frac(lod).  One call site each (LLVM inlines every call site).
+    if n_nearest == 0 or n_nearest == m:
+        f = NEAREST if n_nearest == m else LINEAR
+        _levels(levels)(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
+                      lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
+        first_pass = 2
+    else:
+        first_pass = 0
+    for pas in range(first_pass, 3 if n_two else 2):
+        second = pas == 2
+        _subset_pass(blob, fblob, dims, imgf if second else pas, ws, wt, wr, border, m,
+                     lvl1 if second else lvl0, lvl1 if second else filt,
+                     np.int64(-1) if second else np.int64(pas), second, s, t, r, out, sf, si,
+                     vals, levels)
+
+
+@njit(cache=True, error_model="numpy", **INTERNAL)
+def _select_levels(blob, target, minf, magf, imgf, nlevels, fmin_lod, fmax_lod, fbias, fswitch,
+                   m, dv, lvl0, lvl1, filt, blend):
+    """Per fragment, the level(s) and the image filter from lambda (spec 3.8.8-3.8.9,
+    softpipe's mip_filter_none / _nearest / _linear; lod <= c magnifies): adds
+    the level to ``lvl0`` (the face's first level), sets ``lvl1`` (the second
+    level of *_MIPMAP_LINEAR, or -1), ``filt`` and ``blend`` (frac(lod)).
+    Returns (fragments filtered NEAREST, fragments with two levels)."""
+    _, w0, h0, d0 = level_info(blob, 0)
+    last = nlevels - 1
     lam = _F0
     n_nearest = 0
     n_two = 0
+    # Equal derivatives (a 2x2 quad) reuse lambda.
     for i in range(m):
         if (i == 0 or dv[0, i] != dv[0, i - 1] or dv[1, i] != dv[1, i - 1]
                 or dv[2, i] != dv[2, i - 1] or dv[3, i] != dv[3, i - 1]
@@ -941,35 +978,7 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
                 n_two += 1
         if filt[i] == NEAREST:
             n_nearest += 1
-    if n_nearest == 0 or n_nearest == m:
-        f = NEAREST if n_nearest == m else LINEAR
-        _levels(levels)(blob, fblob, dims, f, ws, wt, wr, border, m, s, t, r,
-                      lvl0, si[SI_TAPS:SI_TAPS + TAP_ROWS], sf[SF_WGT:SF_WGT + 3], vals, out, 0)
-    else:
-        for f in (NEAREST, LINEAR):
-            _subset_pass(blob, fblob, dims, f, ws, wt, wr, border, m, lvl0, f,
-                         filt, s, t, r, out, sf, si, vals, levels)
-    if n_two == 0:
-        return
-    # The second level of *_MIPMAP_LINEAR, then lerp(frac(lod), level0, level1).
-    k = 0
-    for i in range(m):
-        if lvl1[i] >= 0:
-            si[SI_SUB, k] = i
-            sf[SF_S2, k] = s[i]
-            sf[SF_T2, k] = t[i]
-            sf[SF_R2, k] = r[i]
-            si[SI_LVL2, k] = lvl1[i]
-            k += 1
-    p = sf[SF_P1:SF_P1 + 4]
-    _levels(levels)(blob, fblob, dims, imgf, ws, wt, wr, border, k,
-                  sf[SF_S2], sf[SF_T2], sf[SF_R2], si[SI_LVL2], si[SI_TAPS:SI_TAPS + TAP_ROWS],
-                  sf[SF_WGT:SF_WGT + 3], vals, p, 0)
-    for j in range(k):
-        i = si[SI_SUB, j]
-        b = blend[i]
-        for c in range(4):
-            out[c, i] = _lerp(b, out[c, i], p[c, j])
+    return n_nearest, n_two
 
 
 BATCH = 128
