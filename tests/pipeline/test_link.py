@@ -35,3 +35,20 @@ def test_an_entry_point_not_linked_raises_instead_of_hanging():
 def test_without_the_jit_the_error_says_so():
     with pytest.raises(RuntimeError, match="NUMBA_DISABLE_JIT"):
         _SIG.address(_leaf.py_func)
+
+
+def test_a_frame_links_what_its_state_rows_use_and_no_more():
+    # scene._links' predicates read each unit's column of the unit blocks only:
+    # a column past them (per-fragment lighting, stipple rows) is no unit's.
+    from types import SimpleNamespace
+
+    from texgl.pipeline import scene
+    from texgl.pipeline.kernels import layout as L
+    rows = np.zeros((2, L.N_STATE_I), np.int64)
+    frame = SimpleNamespace(n_states=2, state_i=rows)
+    rows[:, L.S_UNIT0 + L.MAX_UNITS * L.U_STRIDE:] = 1
+    predicates = (scene._depth_textures, scene._anisotropy, scene._procedural)
+    assert not any(p(frame) for p in predicates)
+    rows[1, L.S_UNIT0 + (L.MAX_UNITS - 1) * L.U_STRIDE + L.U_DEPTH] = 1
+    assert scene._depth_textures(frame)
+    assert not scene._anisotropy(frame) and not scene._procedural(frame)

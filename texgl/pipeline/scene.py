@@ -41,8 +41,8 @@ from .kernels import layout as L
 from .kernels.binning import bin_primitives
 from .kernels.link import collector_paused
 from .kernels.tile import (CFG_FLAGS, N_LINKS, SHADE, _shade_batch, execute_lane, link_anisotropy,
-                           link_blending, link_lighting, link_lines, link_points, link_procedural,
-                           link_texturing)
+                           link_blending, link_depth_textures, link_fog, link_lighting,
+                           link_lines, link_points, link_procedural, link_smooth, link_texturing)
 
 #: Size limits of one pending frame; past them it executes and starts again.
 MAX_PRIMITIVES = 1 << 20
@@ -413,9 +413,26 @@ def _blending(scene) -> bool:
     return bool(((rows[:, L.S_BLEND_ON] != 0) | (rows[:, L.S_LOGIC_ON] != 0)).any())
 
 
+def _unit_column(scene, column: int) -> np.ndarray:
+    """Column ``column`` (L.U_*) of every unit block of the frame's state rows."""
+    end = L.S_UNIT0 + L.MAX_UNITS * L.U_STRIDE
+    return scene.state_i[:scene.n_states, L.S_UNIT0 + column:end:L.U_STRIDE]
+
+
 def _anisotropy(scene) -> bool:
-    aniso = scene.state_i[:scene.n_states, L.S_UNIT0 + L.U_ANISO::L.U_STRIDE]
-    return bool((aniso != 0).any())
+    return bool((_unit_column(scene, L.U_ANISO) != 0).any())
+
+
+def _fog(scene) -> bool:
+    return bool((scene.state_i[:scene.n_states, L.S_FOG_ON] != 0).any())
+
+
+def _smooth(scene) -> bool:
+    return bool((scene.state_i[:scene.n_states, L.S_SMOOTH] != 0).any())
+
+
+def _depth_textures(scene) -> bool:
+    return bool((_unit_column(scene, L.U_DEPTH) != 0).any())
 
 
 def _lines(scene) -> bool:
@@ -427,8 +444,7 @@ def _points(scene) -> bool:
 
 
 def _procedural(scene) -> bool:
-    proc = scene.state_i[:scene.n_states, L.S_UNIT0 + L.U_PROCEDURAL::L.U_STRIDE]
-    return bool((proc != 0).any())
+    return bool((_unit_column(scene, L.U_PROCEDURAL) != 0).any())
 
 
 def _fragment_lighting(scene) -> bool:
@@ -439,7 +455,8 @@ def _fragment_lighting(scene) -> bool:
 _OPTIONAL_LINKS = [(_texturing, link_texturing), (_blending, link_blending),
                    (_anisotropy, link_anisotropy), (_procedural, link_procedural),
                    (_fragment_lighting, link_lighting), (_lines, link_lines),
-                   (_points, link_points)]
+                   (_points, link_points), (_fog, link_fog), (_smooth, link_smooth),
+                   (_depth_textures, link_depth_textures)]
 
 
 def _links(scene) -> np.ndarray:

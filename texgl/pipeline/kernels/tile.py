@@ -98,7 +98,11 @@ LINK_PROCEDURAL = 4
 LINK_LIGHTING = 5
 LINK_LINE_COVER = 6
 LINK_POINT_COVER = 7
-N_LINKS = 8
+LINK_FOG = 8
+LINK_SMOOTH = 9
+LINK_DEPTH_TEXELS = 10
+LINK_FRAGMENT_LIGHTING = 11
+N_LINKS = 12
 
 #: Line and point coverage, called through their addresses (linked when a
 #: frame has lines or points: a frame of triangles never compiles them).
@@ -130,8 +134,46 @@ def link_procedural(out: np.ndarray) -> None:
 
 
 def link_lighting(out: np.ndarray) -> None:
-    """Fill ``out[LINK_LIGHTING]``, compiling per-fragment lighting on first use."""
+    """Fill ``out[LINK_LIGHTING]`` and ``out[LINK_FRAGMENT_LIGHTING]``, compiling
+    per-fragment lighting on first use."""
     out[LINK_LIGHTING] = lighting_address()
+    out[LINK_FRAGMENT_LIGHTING] = FRAGMENT_LIGHTING.address(_fragment_lighting)
+
+
+#: Fog, antialiasing coverage, depth textures and per-fragment lighting's
+#: varyings, called through their addresses (linked when a frame uses them).
+FOG = KernelSignature("fog", types.none(
+    types.int64, _a(types.float32, 1), types.int64, _a(types.float32, 1), _a(types.float32, 2)))
+SMOOTH = KernelSignature("antialiasing", types.none(
+    types.int64, types.int64, _a(types.float64, 1), _a(types.int64, 1), types.int64,
+    _a(types.float64, 2), _a(types.float64, 1), _a(types.float32, 1), _a(types.uint8, 1)))
+DEPTH_TEXELS = KernelSignature("depth textures", types.none(
+    types.int64, types.int64, types.int64, _a(types.float32, 1), _a(types.float32, 1),
+    _a(types.float32, 2)))
+FRAGMENT_LIGHTING = KernelSignature("per-fragment lighting varyings", types.none(
+    _a(types.int64, 1), _a(types.float32, 1), types.int64, _a(types.int64, 1), types.boolean,
+    types.int64, _a(types.float64, 1), _a(types.int32, 2), types.int64, _a(types.float64, 2),
+    _a(types.float64, 1), types.int64, _a(types.float32, 3), _a(types.float32, 2),
+    _a(types.float32, 3), _a(types.float32, 3), _a(types.int64, 1)))
+_fogged = FOG.call
+_smooth = SMOOTH.call
+_depth = DEPTH_TEXELS.call
+_lit = FRAGMENT_LIGHTING.call
+
+
+def link_fog(out: np.ndarray) -> None:
+    """Fill ``out[LINK_FOG]``, compiling fog on first use."""
+    out[LINK_FOG] = FOG.address(_fog)
+
+
+def link_smooth(out: np.ndarray) -> None:
+    """Fill ``out[LINK_SMOOTH]``, compiling antialiasing coverage on first use."""
+    out[LINK_SMOOTH] = SMOOTH.address(_smooth_coverage)
+
+
+def link_depth_textures(out: np.ndarray) -> None:
+    """Fill ``out[LINK_DEPTH_TEXELS]``, compiling depth textures on first use."""
+    out[LINK_DEPTH_TEXELS] = DEPTH_TEXELS.address(_depth_texels)
 
 
 def link_lines(out: np.ndarray) -> None:
@@ -876,10 +918,11 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS],
                     links[LINK_ANISO])
         if si[ub + U_DEPTH] != 0:
-            _depth_texels(si[ub + U_DEPTH], si[ub + U_COMPARE], m, tc[u, 2], tc[u, 3],
+            _depth(links[LINK_DEPTH_TEXELS])(si[ub + U_DEPTH], si[ub + U_COMPARE], m, tc[u, 2], tc[u, 3],
                           src[ROW_TEXTURE0 + u])
     if si[S_LIGHTING] != 0 and not fragments:
-        _fragment_lighting(si, sfl, m, po, single, flat, planes, pos, hs, fxy, inv, nunits,
+        _lit(links[LINK_FRAGMENT_LIGHTING])(si, sfl, m, po, single, flat, planes, pos, hs, fxy,
+                                            inv, nunits,
                            src, extra, dv, vals, links)
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
@@ -894,9 +937,10 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     v = _F1
                 col[c, i] = v
     if fog_on:
-        _fog(si[S_FOG_MODE], sfl, m, extra[4], col)
+        _fogged(links[LINK_FOG])(si[S_FOG_MODE], sfl, m, extra[4], col)
     if si[S_SMOOTH] != 0:
-        _smooth_coverage(si[S_SMOOTH], si[S_K], planes, po, m, fxy, inv, col[3], alive)
+        _smooth(links[LINK_SMOOTH])(si[S_SMOOTH], si[S_K], planes, po, m, fxy, inv, col[3],
+                                    alive)
     # Alpha test (spec 4.1.4), the tests that could not run early, then the write.
     if si[S_ALPHA_ON] != 0:
         _alpha_test(si, sfl, m, col, alive)
@@ -1005,7 +1049,7 @@ def _combine_unit(si, sfl, u, nunits, m, src, arg):
                  r0, r1, r2, s0, s1, s2, sfl[fb + FU_RGB_SCALE], sfl[fb + FU_ALPHA_SCALE], src, arg)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", **INTERNAL)
 def _fog(mode, sfl, m, fogc, col):
     """Fog (spec 3.10) with Mesa's optimised constants (see pipeline/fog.py)."""
     p0 = sfl[F_FOG]
