@@ -102,6 +102,7 @@ class DrawParams:
     _backend_smooth: dict = field(default_factory=dict, repr=False, compare=False)
     _point_params: object = field(default=None, repr=False, compare=False)
     _static: object = field(default=None, repr=False, compare=False)     # front-end constants
+    _link_state: object = field(default=None, repr=False, compare=False)  # _links' key parts
     _per_matrix: dict = field(default_factory=dict, repr=False, compare=False)
 
 
@@ -609,17 +610,26 @@ def _per_face(params: DrawParams) -> bool:
     return (lit is not None and lit.two_side) or (offset is not None and bool(offset[2]))
 
 
+def _link_state(params: DrawParams) -> tuple:
+    """What decides the front end's links under ``params`` (made once per state):
+    lighting, the runs of unfilled polygons, texgen, flat shading, per-face corners."""
+    if params._link_state is None:
+        runs = ()
+        if params.polygon_mode != _FILLED:
+            # Polygons in glPolygonMode GL_POINT / GL_LINE become runs of points / lines.
+            runs = tuple(sorted({0 if m == PolygonMode.POINT else 1
+                                 for m in params.polygon_mode if m != PolygonMode.FILL}))
+        params._link_state = (params.lighting is not None, runs,
+                              any(u.texgen is not None for u in params.units),
+                              params.shade_model == ShadeModel.FLAT, _per_face(params))
+    return params._link_state
+
+
 def _links(kind: int, params: DrawParams) -> np.ndarray:
     """The front end's entry points for draws of ``kind`` under ``params``
     (kernels/frontend.link: compiled the first time they are needed)."""
-    runs = ()
-    if kind == 2 and params.polygon_mode != _FILLED:
-        # Polygons in glPolygonMode GL_POINT / GL_LINE become runs of points / lines.
-        runs = tuple(sorted({0 if m == PolygonMode.POINT else 1
-                             for m in params.polygon_mode if m != PolygonMode.FILL}))
-    key = (kind, params.lighting is not None, runs,
-           any(u.texgen is not None for u in params.units),
-           params.shade_model == ShadeModel.FLAT, _per_face(params))
+    lit, runs, texgen, flat, per_face = _link_state(params)
+    key = (kind, lit, runs if kind == 2 else (), texgen, flat, per_face)
     if key not in _LINKED_KINDS:
         FE.link(_LINKS, *key)
         _LINKED_KINDS.add(key)
