@@ -93,8 +93,8 @@ class _Notice:
                 self.shown = True
                 _write_marker()
                 from . import _cache
-                print("texgl: compiling its rendering kernels for this machine (once; about "
-                      "half a minute to a minute, cached in "
+                print("texgl: compiling its rendering kernels for this machine (once; a first "
+                      "frame takes 20-30 s on two cores, cached in "
                       f"{_cache.numba_cache_dir()}). `texgl warmup` does it ahead of time.",
                       file=sys.stderr, flush=True)
             from ._progress import enabled
