@@ -333,9 +333,9 @@ class Scene:
 
     def _run(self, flush: bool) -> None:
         """Bin the frame's primitives and run its tiles on lanes of threads."""
-        nthreads = numba.get_num_threads()
-        bin_start, bin_items, lane_start, lane_tiles, pixels = bin_primitives(
-            *self._binning_arguments())
+        binning = self._binning_arguments()
+        nthreads = binning[-1]
+        bin_start, bin_items, lane_start, lane_tiles, pixels = bin_primitives(*binning)
         serial = nthreads == 1 or pixels < SERIAL_PIXELS
         if serial and lane_start.shape[0] > 2:
             lane_start = np.array([0, lane_tiles.shape[0]], np.int64)

@@ -80,13 +80,13 @@ class KernelSignature:
             if not hasattr(dispatcher, "compile"):
                 raise RuntimeError(f"texgl: the {self.name} kernel is not compiled: texgl needs "
                                    "Numba's JIT (is NUMBA_DISABLE_JIT set?)")
-            def compile():
+            def build():
                 with collector_paused():
                     dispatcher.compile(self.signature.args)
             if COMPILE_GUARD is None:
-                compile()
+                build()
             else:
-                COMPILE_GUARD(self.name, compile)
+                COMPILE_GUARD(self.name, build)
             addr = _get_jit_address(dispatcher, self.signature)
             if addr <= 0:
                 raise RuntimeError(f"texgl: no entry point for the {self.name} kernel")

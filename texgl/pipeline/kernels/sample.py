@@ -646,8 +646,8 @@ def sample_levels(blob, fblob, dims, filt, ws, wt, wr, border,
         coord = s if axis == 0 else (t if axis == 1 else r)
         lo = TAP_X0 + 2 * axis
         if linear:
-            _wrap_linear_axis(mode, coord, n, taps[TAP_W + axis], uniform, taps[lo], taps[lo + 1],
-                             wgt[axis])
+            _wrap_linear_axis(mode, coord, n, taps[TAP_W + axis], uniform, taps[lo],
+                              taps[lo + 1], wgt[axis])
         else:
             _wrap_nearest_axis(mode, coord, n, taps[TAP_W + axis], uniform, taps[lo])
     # Tap j takes the upper texel along s, t, r where bit 0, 1, 2 of j is set
@@ -910,7 +910,6 @@ def sample_unit(blob, target, minf, magf, ws, wt, wr, aniso, single, border,
     imgf = NEAREST
     if minf == LINEAR or minf == LINEAR_MIPMAP_NEAREST or minf == LINEAR_MIPMAP_LINEAR:
         imgf = LINEAR
-    n_nearest = 0
     n_two = 0
     if single:
         n_nearest = m if magf == NEAREST else 0

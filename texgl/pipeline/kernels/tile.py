@@ -918,12 +918,11 @@ def _shade_batch(kind, po, single, si, sfl, m, pos, zq, planes, frag_z, frag_rgb
                     src[ROW_TEXTURE0 + u], sf, sv, vals, links[LINK_LEVELS],
                     links[LINK_ANISO])
         if si[ub + U_DEPTH] != 0:
-            _depth(links[LINK_DEPTH_TEXELS])(si[ub + U_DEPTH], si[ub + U_COMPARE], m, tc[u, 2], tc[u, 3],
-                          src[ROW_TEXTURE0 + u])
+            _depth(links[LINK_DEPTH_TEXELS])(si[ub + U_DEPTH], si[ub + U_COMPARE], m, tc[u, 2],
+                                             tc[u, 3], src[ROW_TEXTURE0 + u])
     if si[S_LIGHTING] != 0 and not fragments:
         _lit(links[LINK_FRAGMENT_LIGHTING])(si, sfl, m, po, single, flat, planes, pos, hs, fxy,
-                                            inv, nunits,
-                           src, extra, dv, vals, links)
+                                            inv, nunits, src, extra, dv, vals, links)
     for u in range(nunits):
         if si[S_UNIT0 + u * U_STRIDE + U_ON] != 0:
             _combine_unit(si, sfl, u, nunits, m, src, arg)
